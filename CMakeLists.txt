@@ -1,0 +1,43 @@
+# dyadsim: a physics-simulation testbed for haptic co-manipulation (Roche & Saint-Bauzel).
+# One library target per folder; links point one way:
+#   sim <- controllers <- agents <- scenarios <- analysis ; render reads logs ; apps on top.
+cmake_minimum_required(VERSION 3.22)
+project(dyadsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Floating point must not depend on the build machine: no -march=native, and no fused
+# multiply-add contraction (measured: FMA alone changes ODE trajectories bit for bit).
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Random123 is header-only and ships no CMake or pkg-config file.
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
+add_library(random123 INTERFACE)
+target_include_directories(random123 SYSTEM INTERFACE ${RANDOM123_INCLUDE_DIR})
+
+option(DYADSIM_TESTS "Build the GoogleTest suite" ON)
+option(DYADSIM_BENCH "Build the Google Benchmark programs" ON)
+
+add_subdirectory(sim)
+add_subdirectory(controllers)
+add_subdirectory(scenarios)
+add_subdirectory(apps)
+
+if(DYADSIM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DYADSIM_BENCH)
+  add_subdirectory(bench)
+endif()

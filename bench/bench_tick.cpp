@@ -1,0 +1,54 @@
+// Cost of one 1 ms control tick per condition (physics + sensors + controller), against
+// the reference in the same run: a bare dWorldStep of the very same bodies and joints.
+// Report the ratio tick / bare (target ≤ 1.3) and the real-time factor.
+//
+//   build/bench/dyadsim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "controllers/closed_loop.h"
+#include "sim/ode_world.h"
+
+namespace {
+
+using namespace dyadsim;
+
+controllers::Condition condition_of(const benchmark::State& state) {
+  return controllers::kAllConditions[static_cast<size_t>(state.range(0))];
+}
+
+// The reference: the same world as the rig builds, stepped with nothing else.
+void BM_BareWorldStep(benchmark::State& state) {
+  const controllers::Topology t = controllers::topology(condition_of(state));
+  const sim::RigParams p;
+  sim::OdeWorld world;
+  for (int i = 0; i < t.layout.handles; ++i) sim::add_handle(world.id(), p.handle, 1.0 * i, p.physics_dt());
+  for (int o = 0; o < t.layout.objects; ++o) sim::add_object(world.id(), p.object, 1.0 + o);
+  for (auto _ : state)
+    for (int s = 0; s < p.substeps; ++s) dWorldStep(world.id(), p.physics_dt());
+  state.SetLabel(std::string(controllers::to_string(t.condition)));
+}
+
+// The full tick: controller, held inputs, physics, canonical poses, sensors.
+void BM_Tick(benchmark::State& state) {
+  const sim::RigParams p;
+  controllers::ClosedLoop loop(p, controllers::ControlParams{}, condition_of(state), {.seed = 1});
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    // A gentle hand on every handle, so friction and coupling are active.
+    const double f = 0.3 * std::sin(1e-3 * static_cast<double>(k++));
+    benchmark::DoNotOptimize(loop.tick({f, -f, 0.5 * f, -0.5 * f}));
+  }
+  state.counters["realtime_factor"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * p.control_dt, benchmark::Counter::kIsRate);
+  state.SetLabel(std::string(controllers::to_string(loop.topology().condition)));
+}
+
+}  // namespace
+
+// Interleaved per condition so each pair is measured close in time (the VM's speed drifts).
+BENCHMARK(BM_BareWorldStep)->DenseRange(0, 3);
+BENCHMARK(BM_Tick)->DenseRange(0, 3);
+
+BENCHMARK_MAIN();

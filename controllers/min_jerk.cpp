@@ -1,0 +1,57 @@
+#include "controllers/min_jerk.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace dyadsim::controllers {
+
+namespace {
+
+[[noreturn]] void reject(const std::string& field, double value, const std::string& expected) {
+  std::ostringstream os;
+  os << field << " = " << value << ": must be " << expected;
+  throw std::invalid_argument(os.str());
+}
+
+void require_finite(const std::string& field, double v) {
+  if (!std::isfinite(v)) reject(field, v, "finite");
+}
+
+}  // namespace
+
+MinJerk::Sample MinJerk::at(double t) const {
+  // After the movement: exactly at x1 (x0 + D need not round to x1).
+  if (done(t)) return {x1, 0.0, 0.0};
+
+  // Before t0 the clamp gives s = 0, where all three polynomials below vanish exactly.
+  const double T = duration;
+  const double D = x1 - x0;
+  const double s = std::clamp((t - t0) / T, 0.0, 1.0);
+  const double s2 = s * s;
+
+  // Normalised shape and its s-derivatives, in Horner form:
+  //   p   = 10 s^3 - 15 s^4 + 6 s^5
+  //   p'  = 30 s^2 - 60 s^3 + 30 s^4
+  //   p'' = 60 s - 180 s^2 + 120 s^3
+  const double p = s2 * s * (10.0 + s * (-15.0 + s * 6.0));
+  const double dp = s2 * (30.0 + s * (-60.0 + s * 30.0));
+  const double ddp = s * (60.0 + s * (-180.0 + s * 120.0));
+
+  // Chain rule: d/dt = (1/T) d/ds.
+  return {x0 + D * p, D * dp / T, D * ddp / (T * T)};
+}
+
+MinJerk min_jerk_from(double x0, double x1, double t0, double duration) {
+  require_finite("min_jerk.x0", x0);
+  require_finite("min_jerk.x1", x1);
+  require_finite("min_jerk.t0", t0);
+  if (!(duration > 0.0)) reject("min_jerk.duration", duration, "> 0");
+  require_finite("min_jerk.duration", duration);
+  require_finite("min_jerk.x1 - x0", x1 - x0);
+  return MinJerk{x0, x1, t0, duration};
+}
+
+}  // namespace dyadsim::controllers

@@ -1,0 +1,9 @@
+# sim: the plant. The only folder that includes <ode/ode.h>.
+add_library(dyadsim_sim
+  params.cpp
+  random.cpp
+  ode_world.cpp
+  rig.cpp
+)
+target_include_directories(dyadsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dyadsim_sim PRIVATE PkgConfig::ODE PUBLIC random123)

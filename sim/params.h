@@ -1,0 +1,73 @@
+// Physical parameters of the rig: two (or four) HapKit-style 1-DOF handles and the
+// virtual objects they share. Params are immutable once validated; the Rig holds state.
+//
+// Units are SI throughout. Each field states its range and where its default comes from.
+// "HapKit" means the public HapKit 3 design (Morimoto, Blikstein & Okamura 2014), which
+// the paper's handles are modelled on.
+#pragma once
+
+#include <string>
+
+namespace dyadsim::sim {
+
+// One handle: DC motor with a capstan, a cable, and a sector carrying the handle.
+//
+//   finger ──► handle tip ── R_h ── sector pivot ── r_s ═ cable ═ r_p ── motor rotor
+//
+// The sector turns opposite to the motor; the transmission ratio is r_s / r_p.
+struct HandleParams {
+  double handle_radius = 0.09;     // m, (0, 0.5]. HapKit handle length.
+  double sector_radius = 0.074;    // m, (0, 0.5]. HapKit sector.
+  double capstan_radius = 0.005;   // m, (0, sector_radius). HapKit capstan.
+  // Rotor + capstan inertia about the motor axis. Chosen: a 370-size brushed DC motor
+  // rotor (1-2 g·cm² in datasheets of that size) with a 10 mm capstan. Reflected to the
+  // handle tip: J_r (r_s/r_p)² / R_h² ≈ 4 g.
+  double rotor_inertia = 1.5e-7;   // kg·m², > 0
+  // Sector + handle inertia about the sector pivot. Chosen: a 25 g printed sector as a
+  // half-disc of radius r_s (½ m r_s² ≈ 6.8e-5) plus a 5 g rod of length R_h pivoted at one
+  // end (⅓ m R_h² ≈ 1.4e-5). Reflected to the tip ≈ 10 g.
+  double sector_inertia = 8.0e-5;  // kg·m², > 0
+  double stall_torque = 0.0167;    // N·m, > 0. HapKit motor; ≈ 2.7 N at the handle tip.
+  // Capstan cable, along the cable. Chosen: a 0.4 mm braided line, EA ≈ 10 kN over a
+  // ≈ 0.1 m free length gives ≈ 1e5 N/m; cable mode ≈ 770 Hz at the default inertias.
+  double cable_stiffness = 1.0e5;  // N/m, [1e2, 1e9]
+  double cable_damping = 2.0;      // N·s/m, >= 0. Chosen: ≈ 5 % of critical for that mode.
+  // Motor-shaft friction (brushes and bearings). Chosen: low-friction capstan drive;
+  // 1e-4 N·m is ≈ 0.016 N at the tip, 1e-7 N·m·s/rad ≈ 0.003 N·s/m at the tip.
+  double coulomb_friction = 1.0e-4;  // N·m, >= 0 (at the motor shaft)
+  double viscous_friction = 1.0e-7;  // N·m·s/rad, >= 0 (at the motor shaft)
+  // Quadrature encoder on the motor shaft. Chosen: 500 lines × 4 = 2000 counts/rev, i.e.
+  // ≈ 19 µm at the handle tip.
+  int encoder_counts_per_rev = 2000;  // counts/rev, >= 4
+  // Force sensor between finger and handle (strain gauge). Chosen: 0.01 N white noise and
+  // a 200 Hz first-order bandwidth, typical of small load cells with an amplifier.
+  double force_noise_sd = 0.01;       // N, >= 0
+  double force_bandwidth_hz = 200.0;  // Hz, > 0
+
+  // Transmission ratio r_s / r_p (sector turns 1 rad per ratio rad of the motor).
+  double ratio() const { return sector_radius / capstan_radius; }
+  // Mass felt at the handle tip if the cable were rigid: (J_s + J_r ratio²) / R_h².
+  double effective_mass() const;
+};
+
+// The shared virtual object: a 1-DOF point mass, simulated as an ODE body on a slider.
+struct ObjectParams {
+  double mass = 0.040;    // kg, > 0. Paper: "40 grams", the weight of a surgical tool.
+  double damping = 0.0;   // N·s/m, >= 0. Paper: none.
+};
+
+struct RigParams {
+  HandleParams handle;  // every handle of the rig is built from this
+  ObjectParams object;
+  double control_dt = 0.001;  // s, (0, 0.01]. Paper: Xenomai real-time loop at 1 kHz.
+  int substeps = 1;           // physics steps per control tick, [1, 1000]
+  // A handle tip faster than this is reported as diverged (a person moves < 2 m/s).
+  double divergence_speed = 50.0;  // m/s, > 0
+
+  double physics_dt() const { return control_dt / substeps; }
+  // Throws std::invalid_argument naming the field and its value, e.g.
+  // "rig.handle.sector_radius = -0.1: must be > 0".
+  void validate() const;
+};
+
+}  // namespace dyadsim::sim

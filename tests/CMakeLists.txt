@@ -1,0 +1,17 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# One test file per source file; all in one executable to keep link time low.
+add_executable(dyadsim_tests
+  random_test.cpp
+  params_test.cpp
+  rig_test.cpp
+  pid_test.cpp
+  min_jerk_test.cpp
+  velocity_estimator_test.cpp
+  coupling_test.cpp
+  probe_test.cpp
+  task_test.cpp
+)
+target_include_directories(dyadsim_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(dyadsim_tests PRIVATE dyadsim_controllers dyadsim_scenarios GTest::gtest_main GTest::gmock)
+gtest_discover_tests(dyadsim_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,71 @@
+#include "sim/random.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <vector>
+
+namespace dyadsim::sim {
+namespace {
+
+constexpr int kDraws = 200000;
+constexpr double kMomentTol = 0.01;  // ≈ 4.5 standard errors at 200k draws
+
+TEST(Stream, SameKeySameDraws) {
+  Stream a({.seed = 7, .a = 1, .b = 2, .c = 3, .purpose = StreamPurpose::kTest});
+  Stream b({.seed = 7, .a = 1, .b = 2, .c = 3, .purpose = StreamPurpose::kTest});
+  for (int i = 0; i < 1000; ++i) ASSERT_EQ(a.next_u32(), b.next_u32()) << "draw " << i;
+}
+
+TEST(Stream, EveryKeyFieldChangesTheStream) {
+  const StreamKey base{.seed = 7, .a = 1, .b = 2, .c = 3, .purpose = StreamPurpose::kTest};
+  std::vector<StreamKey> keys(6, base);
+  keys[1].seed = 8;
+  keys[2].a = 9;
+  keys[3].b = 9;
+  keys[4].c = 9;
+  keys[5].purpose = StreamPurpose::kTask;
+  std::set<std::uint32_t> firsts;
+  for (const auto& k : keys) firsts.insert(Stream(k).next_u32());
+  EXPECT_EQ(firsts.size(), keys.size());
+}
+
+TEST(Stream, UniformAndNormalMoments) {
+  Stream s({.seed = 42});
+  double su = 0, su2 = 0, sn = 0, sn2 = 0;
+  for (int i = 0; i < kDraws; ++i) {
+    const double u = s.uniform();
+    ASSERT_GE(u, 0.0);
+    ASSERT_LT(u, 1.0);
+    su += u;
+    su2 += u * u;
+    const double n = s.normal();
+    sn += n;
+    sn2 += n * n;
+  }
+  EXPECT_NEAR(su / kDraws, 0.5, kMomentTol);
+  EXPECT_NEAR(su2 / kDraws - std::pow(su / kDraws, 2), 1.0 / 12.0, kMomentTol);
+  EXPECT_NEAR(sn / kDraws, 0.0, kMomentTol);
+  EXPECT_NEAR(sn2 / kDraws, 1.0, 2 * kMomentTol);
+}
+
+TEST(Stream, BelowIsUniformOverItsRange) {
+  Stream s({.seed = 3});
+  std::vector<int> counts(3, 0);
+  for (int i = 0; i < kDraws; ++i) ++counts[s.below(3)];
+  for (int c : counts) EXPECT_NEAR(c / double(kDraws), 1.0 / 3.0, kMomentTol);
+}
+
+TEST(Stream, PositionReplaysTheSameDraws) {
+  Stream s({.seed = 11});
+  for (int i = 0; i < 5; ++i) s.normal();  // leaves a spare normal cached
+  const Stream::Position p = s.position();
+  std::vector<double> first;
+  for (int i = 0; i < 9; ++i) first.push_back(s.normal());
+  s.set_position(p);
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(s.normal(), first[i]) << "draw " << i;
+}
+
+}  // namespace
+}  // namespace dyadsim::sim
