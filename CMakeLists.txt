@@ -31,6 +31,7 @@ option(DYADSIM_BENCH "Build the Google Benchmark programs" ON)
 
 add_subdirectory(sim)
 add_subdirectory(controllers)
+add_subdirectory(agents)
 add_subdirectory(scenarios)
 add_subdirectory(apps)
 

@@ -1,3 +1,10 @@
-add_executable(dyadsim dyadsim.cpp)
+add_executable(dyadsim
+  dyadsim.cpp
+  cmd_probe.cpp
+  cmd_task.cpp
+  cmd_trial.cpp
+  cmd_scenario.cpp
+  scenario_options.cpp
+)
 target_include_directories(dyadsim PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(dyadsim PRIVATE dyadsim_controllers CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(dyadsim PRIVATE dyadsim_controllers dyadsim_scenarios CLI11::CLI11 nlohmann_json::nlohmann_json)

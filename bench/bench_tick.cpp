@@ -51,4 +51,3 @@ void BM_Tick(benchmark::State& state) {
 BENCHMARK(BM_BareWorldStep)->DenseRange(0, 3);
 BENCHMARK(BM_Tick)->DenseRange(0, 3);
 
-BENCHMARK_MAIN();

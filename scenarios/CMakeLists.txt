@@ -1,5 +1,12 @@
-# scenarios: the tracking task and scenario builders shared by apps, tests and benches.
+# scenarios: the task, scenario files, the paper's protocol and the trial runner, shared
+# by apps, tests and benches.
+find_package(yaml-cpp REQUIRED)
 add_library(dyadsim_scenarios
   task.cpp
+  scenario.cpp
+  protocol.cpp
+  screen.cpp
+  trial.cpp
+  trial_io.cpp
 )
-target_link_libraries(dyadsim_scenarios PUBLIC dyadsim_sim)
+target_link_libraries(dyadsim_scenarios PUBLIC dyadsim_agents PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

@@ -11,7 +11,11 @@ add_executable(dyadsim_tests
   coupling_test.cpp
   probe_test.cpp
   task_test.cpp
+  scenario_test.cpp
+  protocol_test.cpp
+  trial_test.cpp
 )
 target_include_directories(dyadsim_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(dyadsim_tests PRIVATE DYADSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dyadsim_tests PRIVATE dyadsim_controllers dyadsim_scenarios GTest::gtest_main GTest::gmock)
 gtest_discover_tests(dyadsim_tests DISCOVERY_TIMEOUT 60)

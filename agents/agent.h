@@ -1,0 +1,58 @@
+// The interface every agent (synthetic person, robot partner, scripted probe) implements:
+// an observation holding only what that subject could perceive, mapped to the force its
+// finger (or the robot's simulated finger) applies at its handle tip. Agents never touch
+// physical state; the trial runner applies their force.
+//
+// The screen is an interface defined here and implemented by scenarios/ over the task,
+// so agents depend on nothing above controllers/ and cannot reach the partner's
+// information: a Screen shows one subject's display only.
+#pragma once
+
+#include <string_view>
+
+namespace dyadsim::agents {
+
+enum class Side { kNone, kLeft, kRight };
+
+// The path as drawn at one screen row.
+struct PathSample {
+  double centre = 0.0;  // m, the path when not forked
+  double left = 0.0;    // m, the left branch (== centre when not forked)
+  double right = 0.0;   // m, the right branch
+  bool forked = false;
+};
+
+// One subject's monitor. Time t names a row: the row that reaches the cursor at t.
+// Rows ahead of the cursor, up to the preview horizon, are on the screen already.
+class Screen {
+ public:
+  virtual ~Screen() = default;
+  virtual double now() const = 0;              // s, the current time
+  virtual double preview_horizon() const = 0;  // s, how far ahead the screen shows
+  // The path at row t, for t in [now − history, now + preview_horizon]; rows beyond the
+  // horizon are not visible and read as the horizon row.
+  virtual PathSample path(double t) const = 0;
+  // The branch this subject's screen highlights at row t (kNone when nothing is).
+  virtual Side highlight(double t) const = 0;
+};
+
+struct Observation {
+  double time = 0.0;           // s
+  double cursor = 0.0;         // m, the cursor on this subject's screen
+  double hand_position = 0.0;  // m, own handle tip (proprioception)
+  double hand_velocity = 0.0;  // m/s
+  double handle_force = 0.0;   // N, the force sensor between finger and handle
+  const Screen* screen = nullptr;
+};
+
+class Agent {
+ public:
+  virtual ~Agent() = default;
+  // The finger force (N, + = rightward) for the coming control tick.
+  virtual double act(const Observation& obs) = 0;
+  // A short name of the agent's current mode ("" if it has none); the runner logs every
+  // change as an event.
+  virtual std::string_view mode() const { return {}; }
+};
+
+}  // namespace dyadsim::agents

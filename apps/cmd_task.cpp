@@ -1,0 +1,37 @@
+// dyadsim task: the path of one trial, as a CSV to inspect and plot.
+#include <iostream>
+
+#include "apps/atomic_file.h"
+#include "apps/commands.h"
+#include "apps/scenario_options.h"
+#include "scenarios/protocol.h"
+#include "scenarios/task.h"
+
+namespace dyadsim::apps {
+
+void add_task_command(CLI::App& app) {
+  struct Options {
+    ScenarioOptions scenario;
+    double dt = 0.01;
+    std::filesystem::path out = "out/task";
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "task", "Write the path of a trial (DIR/path.csv: time; centre, left and right path positions;\n"
+              "segment kind; choice index; decision type; each subject's highlight).");
+  o->scenario.add_to(*cmd);
+  cmd->add_option("--dt", o->dt, "Sampling period of the CSV, s")->capture_default_str();
+  cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
+  cmd->callback([o] {
+    const scenarios::Scenario s = o->scenario.resolve();
+    const scenarios::TrialSpec spec = scenarios::single_trial(s.seed, controllers::Condition::kHfop);
+    const scenarios::Task task = scenarios::Task::generate(s.task, spec.key(sim::StreamPurpose::kTask));
+    std::filesystem::create_directories(o->out);
+    write_resolved_scenario(s, o->out);
+    write_file_atomic(o->out / "path.csv", [&](std::ostream& os) { scenarios::write_path_csv(task, o->dt, os); });
+    std::cout << "dyadsim task: " << task.choices().size() << " choices in " << s.task.trial_duration
+              << " s, written to " << (o->out / "path.csv").string() << '\n';
+  });
+}
+
+}  // namespace dyadsim::apps

@@ -1,0 +1,51 @@
+// dyadsim trial: one whole trial of a condition, logged.
+#include <iostream>
+
+#include "apps/atomic_file.h"
+#include "apps/commands.h"
+#include "apps/scenario_options.h"
+#include "scenarios/trial.h"
+#include "scenarios/trial_io.h"
+
+namespace dyadsim::apps {
+
+void add_trial_command(CLI::App& app) {
+  struct Options {
+    ScenarioOptions scenario;
+    std::string condition = "HFOP";
+    bool samples = false;
+    std::filesystem::path out = "out/trial";
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "trial", "Run one trial of a condition and write DIR/events.csv, DIR/trial.json,\n"
+               "DIR/scenario.resolved.yaml and, with --samples, DIR/samples.csv at 1 kHz.");
+  cmd->add_option("--condition", o->condition, "HFOP, HRP, ALONE or ROBOT_ALONE")
+      ->check(CLI::IsMember({"HFOP", "HRP", "ALONE", "ROBOT_ALONE"}))
+      ->capture_default_str();
+  o->scenario.add_to(*cmd);
+  cmd->add_flag("--samples", o->samples, "Also write every 1 kHz sample");
+  cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
+  cmd->callback([o] {
+    const scenarios::Scenario s = o->scenario.resolve();
+    const auto spec = scenarios::single_trial(s.seed, *controllers::condition_from_string(o->condition));
+    const scenarios::TrialLog log =
+        scenarios::run_trial(s, spec, scenarios::scripted_agents(), {.keep_samples = o->samples});
+    std::filesystem::create_directories(o->out);
+    write_resolved_scenario(s, o->out);
+    write_file_atomic(o->out / "trial.json", [&](std::ostream& os) { scenarios::write_trial_json(log, s, os); });
+    if (!log.ok()) {
+      // A diverged run is reported, never written out as data.
+      std::cerr << "dyadsim trial: the simulation diverged at t = " << log.diagnostics.time
+                << " s: " << log.diagnostics.what << " (see trial.json)\n";
+      throw CLI::RuntimeError(3);
+    }
+    write_file_atomic(o->out / "events.csv", [&](std::ostream& os) { scenarios::write_events_csv(log, os); });
+    if (o->samples)
+      write_file_atomic(o->out / "samples.csv", [&](std::ostream& os) { scenarios::write_samples_csv(log, os); });
+    std::cout << "dyadsim trial: " << o->condition << ", " << log.duration << " s simulated, "
+              << log.events.size() << " events, written to " << o->out.string() << '\n';
+  });
+}
+
+}  // namespace dyadsim::apps

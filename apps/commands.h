@@ -1,0 +1,14 @@
+// The dyadsim subcommands. Each registers its options and a callback on the app; the
+// work itself is done by the libraries.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace dyadsim::apps {
+
+void add_probe_command(CLI::App& app);
+void add_task_command(CLI::App& app);
+void add_trial_command(CLI::App& app);
+void add_scenario_command(CLI::App& app);
+
+}  // namespace dyadsim::apps

@@ -1,0 +1,23 @@
+#include "apps/scenario_options.h"
+
+#include "apps/atomic_file.h"
+
+namespace dyadsim::apps {
+
+void ScenarioOptions::add_to(CLI::App& cmd) {
+  cmd.add_option("--scenario", file, "Scenario YAML file (default: built-in defaults, the paper's values)");
+  cmd.add_option("--seed", seed, "Seed, overriding the scenario's");
+  cmd.add_option("--set", sets, "Override one value, key.path=value (repeatable, applied in order)");
+}
+
+scenarios::Scenario ScenarioOptions::resolve() const {
+  scenarios::Scenario s = scenarios::resolve_scenario(file.value_or(std::filesystem::path{}), sets);
+  if (seed) s.seed = *seed;  // the seed is any uint64: nothing to validate
+  return s;
+}
+
+void write_resolved_scenario(const scenarios::Scenario& s, const std::filesystem::path& dir) {
+  write_file_atomic(dir / "scenario.resolved.yaml", [&](std::ostream& os) { os << scenarios::to_yaml(s); });
+}
+
+}  // namespace dyadsim::apps

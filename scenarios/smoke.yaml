@@ -1,0 +1,17 @@
+# A tiny, fast scenario for tests and CI: one dyad, the fewest trials that still include
+# an analysed one, and short trials in which each decision type occurs exactly once
+# (balanced scheme, 3 choices, equal weights). Unset keys keep their struct defaults.
+#   body_duration = (25 - 3 × 5) / 4 = 2.5 s
+
+seed: 1
+
+protocol:
+  dyads: 1
+  trials_per_condition: 2   # training + one analysed trial per condition
+  robot_alone_trials: 1
+
+task:
+  trial_duration: 25        # s
+  choices_per_trial: 3      # one SAME, one ONE, one OPPO
+  decision_weights: [1, 1, 1]
+  decision_scheme: balanced

@@ -1,0 +1,388 @@
+#include "scenarios/scenario.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#ifndef DYADSIM_SOURCE_DIR
+#define DYADSIM_SOURCE_DIR "/work/main"
+#endif
+
+namespace dyadsim::scenarios {
+namespace {
+
+using testing::HasSubstr;
+
+// Constants, in one place.
+constexpr std::size_t kKeyCount = 42;    // fields of a Scenario, counted by hand from the headers
+constexpr int kSmokeChoices = 3;         // smoke.yaml: one fork of each decision type
+constexpr double kOdd = 0.1 + 0.2;       // 0.30000000000000004: needs all 17 digits
+const std::filesystem::path kScenarioDir = std::filesystem::path(DYADSIM_SOURCE_DIR) / "scenarios";
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+static_assert(std::is_base_of_v<std::invalid_argument, ScenarioError>);
+
+// The message of the ScenarioError that f throws ("" and a failure if it does not).
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const ScenarioError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "threw something other than ScenarioError: " << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "did not throw";
+  return "";
+}
+
+std::filesystem::path write_temp(const std::string& name, const std::string& text) {
+  const std::filesystem::path p = std::filesystem::path(testing::TempDir()) / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+// A valid scenario with every field off its default, set directly (not through the
+// schema), so that a field the schema forgot fails the round trip.
+Scenario odd_scenario() {
+  Scenario s;
+  s.seed = std::numeric_limits<std::uint64_t>::max();
+  auto& h = s.rig.handle;
+  h.handle_radius = kOdd;
+  h.sector_radius = 0.0741;
+  h.capstan_radius = 1.0 / 300.0;
+  h.rotor_inertia = 1.2345678901234567e-7;
+  h.sector_inertia = 7.9e-5;
+  h.stall_torque = 0.0167 * 1.1;
+  h.cable_stiffness = 123456.789;
+  h.cable_damping = 2.5;
+  h.coulomb_friction = 3e-4;
+  h.viscous_friction = 2e-7;
+  h.encoder_counts_per_rev = 4096;
+  h.force_noise_sd = 0.0123;
+  h.force_bandwidth_hz = 333.3;
+  s.rig.object.mass = 0.04 * 3.0 / 7.0;
+  s.rig.object.damping = -0.0;  // a signed zero round-trips too
+  s.rig.control_dt = 1.0 / 1500.0;
+  s.rig.substeps = 3;
+  s.rig.divergence_speed = 49.99;
+  auto& pid = s.control.coupling.pid;
+  pid.kp = 2999.5;
+  pid.ki = 1e5 / 3.0;
+  pid.kd = 6.9;
+  pid.integral_limit = kInf;  // "no clamp", written .inf
+  pid.output_limit = 2.5;
+  s.control.coupling.velocity.cutoff_hz = 123.456;
+  auto& t = s.task;
+  t.scroll_speed = 0.0351;
+  t.trial_duration = 100.1;
+  t.choices_per_trial = 5;
+  t.choice_straight = 0.7;
+  t.fork_transition = 0.45;
+  t.branch_hold = 2.9;
+  t.merge_transition = 0.55;
+  t.x_max = 5e-324;  // the smallest subnormal
+  t.body_amplitude = 0.0149;
+  t.green_below = 0.0049;
+  t.red_above = 0.0101;
+  t.decision_weights = {0.1, 0.2, 0.7};
+  t.decision_scheme = DecisionScheme::kIndependent;
+  s.protocol = {.dyads = 13, .trials_per_condition = 3, .order_a_probability = 1.0 / 3.0,
+                .robot_alone_trials = 0};
+  return s;
+}
+
+// Field-by-field, bitwise, listed independently of the schema on purpose.
+void expect_same(const Scenario& a, const Scenario& b) {
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+#define DYADSIM_EXPECT_FIELD(f) EXPECT_EQ(bits(a.f), bits(b.f)) << #f
+#define DYADSIM_EXPECT_INT(f) EXPECT_EQ(a.f, b.f) << #f
+  DYADSIM_EXPECT_INT(seed);
+  DYADSIM_EXPECT_FIELD(rig.handle.handle_radius);
+  DYADSIM_EXPECT_FIELD(rig.handle.sector_radius);
+  DYADSIM_EXPECT_FIELD(rig.handle.capstan_radius);
+  DYADSIM_EXPECT_FIELD(rig.handle.rotor_inertia);
+  DYADSIM_EXPECT_FIELD(rig.handle.sector_inertia);
+  DYADSIM_EXPECT_FIELD(rig.handle.stall_torque);
+  DYADSIM_EXPECT_FIELD(rig.handle.cable_stiffness);
+  DYADSIM_EXPECT_FIELD(rig.handle.cable_damping);
+  DYADSIM_EXPECT_FIELD(rig.handle.coulomb_friction);
+  DYADSIM_EXPECT_FIELD(rig.handle.viscous_friction);
+  DYADSIM_EXPECT_INT(rig.handle.encoder_counts_per_rev);
+  DYADSIM_EXPECT_FIELD(rig.handle.force_noise_sd);
+  DYADSIM_EXPECT_FIELD(rig.handle.force_bandwidth_hz);
+  DYADSIM_EXPECT_FIELD(rig.object.mass);
+  DYADSIM_EXPECT_FIELD(rig.object.damping);
+  DYADSIM_EXPECT_FIELD(rig.control_dt);
+  DYADSIM_EXPECT_INT(rig.substeps);
+  DYADSIM_EXPECT_FIELD(rig.divergence_speed);
+  DYADSIM_EXPECT_FIELD(control.coupling.pid.kp);
+  DYADSIM_EXPECT_FIELD(control.coupling.pid.ki);
+  DYADSIM_EXPECT_FIELD(control.coupling.pid.kd);
+  DYADSIM_EXPECT_FIELD(control.coupling.pid.integral_limit);
+  DYADSIM_EXPECT_FIELD(control.coupling.pid.output_limit);
+  DYADSIM_EXPECT_FIELD(control.coupling.velocity.cutoff_hz);
+  DYADSIM_EXPECT_FIELD(task.scroll_speed);
+  DYADSIM_EXPECT_FIELD(task.trial_duration);
+  DYADSIM_EXPECT_INT(task.choices_per_trial);
+  DYADSIM_EXPECT_FIELD(task.choice_straight);
+  DYADSIM_EXPECT_FIELD(task.fork_transition);
+  DYADSIM_EXPECT_FIELD(task.branch_hold);
+  DYADSIM_EXPECT_FIELD(task.merge_transition);
+  DYADSIM_EXPECT_FIELD(task.x_max);
+  DYADSIM_EXPECT_FIELD(task.body_amplitude);
+  DYADSIM_EXPECT_FIELD(task.green_below);
+  DYADSIM_EXPECT_FIELD(task.red_above);
+  DYADSIM_EXPECT_FIELD(task.decision_weights[0]);
+  DYADSIM_EXPECT_FIELD(task.decision_weights[1]);
+  DYADSIM_EXPECT_FIELD(task.decision_weights[2]);
+  DYADSIM_EXPECT_INT(task.decision_scheme);
+  DYADSIM_EXPECT_INT(protocol.dyads);
+  DYADSIM_EXPECT_INT(protocol.trials_per_condition);
+  DYADSIM_EXPECT_FIELD(protocol.order_a_probability);
+  DYADSIM_EXPECT_INT(protocol.robot_alone_trials);
+#undef DYADSIM_EXPECT_FIELD
+#undef DYADSIM_EXPECT_INT
+}
+
+TEST(Scenario, DefaultsAreValid) {
+  EXPECT_NO_THROW(Scenario{}.validate());
+  EXPECT_NO_THROW(odd_scenario().validate());
+  const ProtocolParams p;
+  EXPECT_EQ(p.dyads, 7);
+  EXPECT_EQ(p.trials_per_condition, 2);
+  EXPECT_EQ(p.order_a_probability, 0.5);
+  EXPECT_EQ(p.robot_alone_trials, 7);
+  EXPECT_EQ(Scenario{}.seed, 1u);
+}
+
+TEST(Scenario, KeysAreEveryFieldInSchemaOrder) {
+  const std::vector<std::string> keys = scenario_keys();
+  ASSERT_EQ(keys.size(), kKeyCount);
+  EXPECT_EQ(keys.front(), "seed");
+  EXPECT_EQ(std::set<std::string>(keys.begin(), keys.end()).size(), keys.size());
+  for (const char* k : {"rig.handle.sector_radius", "rig.substeps", "coupling.pid.kp",
+                        "coupling.velocity.cutoff_hz", "task.decision_weights",
+                        "task.decision_scheme", "protocol.robot_alone_trials"})
+    EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end()) << k;
+}
+
+TEST(Scenario, PaperScenarioLoads) {
+  const Scenario s = load_scenario_file(kScenarioDir / "paper.yaml");
+  EXPECT_EQ(s.protocol.dyads, 7);
+  EXPECT_EQ(s.protocol.trials_per_condition, 2);
+  EXPECT_EQ(s.protocol.robot_alone_trials, 7);
+  EXPECT_EQ(s.task.scroll_speed, 0.035);
+  EXPECT_EQ(s.task.trial_duration, 120.0);
+  EXPECT_EQ(s.task.choices_per_trial, 16);
+  EXPECT_EQ(s.task.branch_hold, 3.0);
+  EXPECT_EQ(s.task.x_max, 0.025);
+  EXPECT_EQ(s.rig.object.mass, 0.040);
+  EXPECT_EQ(s.rig.control_dt, 0.001);
+  EXPECT_EQ(s.rig.handle.handle_radius, 0.09);
+}
+
+TEST(Scenario, SmokeScenarioIsSmallWithOneForkOfEachType) {
+  const Scenario s = load_scenario_file(kScenarioDir / "smoke.yaml");
+  EXPECT_EQ(s.protocol.dyads, 1);
+  EXPECT_EQ(s.protocol.trials_per_condition, 2);
+  EXPECT_EQ(s.protocol.robot_alone_trials, 1);
+  EXPECT_LE(s.task.trial_duration, 30.0);
+  EXPECT_EQ(s.task.choices_per_trial, kSmokeChoices);
+  EXPECT_EQ(s.task.decision_scheme, DecisionScheme::kBalanced);
+  EXPECT_GT(s.task.body_duration(), 0.0);
+  const Task task = Task::generate(s.task, {s.seed, 0, 0, 0, sim::StreamPurpose::kTask});
+  std::array<int, 3> count{};
+  for (const Choice& c : task.choices()) ++count[static_cast<std::size_t>(c.type)];
+  EXPECT_EQ(count, (std::array<int, 3>{1, 1, 1}));
+}
+
+TEST(Scenario, ResolvedYamlRoundTripsExactly) {
+  for (Scenario s : {Scenario{}, odd_scenario(), load_scenario_file(kScenarioDir / "paper.yaml")}) {
+    apply_override(s, "task.red_above=0.30000000000000004");  // 0.1 + 0.2 needs 17 digits
+    EXPECT_EQ(s.task.red_above, kOdd);
+    const std::string text = to_yaml(s);
+    const Scenario back = load_scenario_string(text, "resolved.yaml");
+    EXPECT_EQ(to_yaml(back), text);
+    expect_same(s, back);
+  }
+}
+
+TEST(Scenario, ResolvedYamlListsEveryKeyNested) {
+  const std::string text = to_yaml(odd_scenario());
+  EXPECT_EQ(text.rfind("# ", 0), 0u);
+  EXPECT_THAT(text.substr(0, text.find('\n')), HasSubstr("resolved"));
+  EXPECT_THAT(text, HasSubstr("\nrig:\n  handle:\n    handle_radius: 0.30000000000000004\n"));
+  EXPECT_THAT(text, HasSubstr("\ncoupling:\n  pid:\n"));
+  EXPECT_THAT(text, HasSubstr("    integral_limit: .inf\n"));
+  EXPECT_THAT(text, HasSubstr("  decision_weights: [0.1, 0.2, 0.7]"));
+  EXPECT_THAT(text, HasSubstr("  decision_scheme: independent\n"));
+  EXPECT_THAT(text, HasSubstr("seed: 18446744073709551615\n"));
+  std::size_t leaves = 0;  // lines "name: value"
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#' && line.back() != ':') ++leaves;
+  EXPECT_EQ(leaves, kKeyCount);
+}
+
+TEST(Scenario, LayersApplyInOrder) {
+  const Scenario file = load_scenario_string("task: {x_max: 0.02}\nseed: 9\n", "layer.yaml");
+  EXPECT_EQ(file.task.x_max, 0.02);          // the file over the default
+  EXPECT_EQ(file.task.branch_hold, TaskParams{}.branch_hold);  // untouched keys keep defaults
+  EXPECT_EQ(file.seed, 9u);
+  Scenario s = file;
+  apply_override(s, "task.x_max=0.03");
+  EXPECT_EQ(s.task.x_max, 0.03);             // --set over the file
+  apply_override(s, "task.x_max=0.04");
+  EXPECT_EQ(s.task.x_max, 0.04);             // a later --set over an earlier one
+  EXPECT_EQ(s.seed, 9u);
+
+  // A file over a base keeps the base where it says nothing.
+  const Scenario over = load_scenario_string("seed: 3\n", "over.yaml", s);
+  EXPECT_EQ(over.seed, 3u);
+  EXPECT_EQ(over.task.x_max, 0.04);
+
+  const std::filesystem::path smoke = kScenarioDir / "smoke.yaml";
+  const std::vector<std::string> sets = {"task.choices_per_trial=2", "seed=5", "task.choices_per_trial=1"};
+  const Scenario r = resolve_scenario(smoke, sets);
+  EXPECT_EQ(r.task.choices_per_trial, 1);
+  EXPECT_EQ(r.seed, 5u);
+  EXPECT_EQ(r.task.trial_duration, load_scenario_file(smoke).task.trial_duration);
+}
+
+TEST(Scenario, OverridesValidateOnlyAtTheEnd) {
+  // 10 s cannot hold 16 choices, but the next --set makes room: only the end result counts.
+  const std::vector<std::string> sets = {"task.trial_duration=10", "task.choices_per_trial=1"};
+  EXPECT_NO_THROW(resolve_scenario({}, sets));
+  Scenario s;
+  apply_override(s, "task.decision_weights=[1,1,2]");
+  apply_override(s, "task.decision_scheme='independent'");
+  apply_override(s, " seed = +18446744073709551615");
+  apply_override(s, "coupling.pid.output_limit=.inf");
+  EXPECT_EQ(s.task.decision_weights, (std::array<double, 3>{1, 1, 2}));
+  EXPECT_EQ(s.task.decision_scheme, DecisionScheme::kIndependent);
+  EXPECT_EQ(s.seed, std::numeric_limits<std::uint64_t>::max());
+  EXPECT_EQ(s.control.coupling.pid.output_limit, kInf);
+  EXPECT_NO_THROW(s.validate());
+}
+
+// ---- Bad input: every message names the source, the key and the value -------------
+
+struct BadYaml {
+  const char* name;
+  const char* yaml;
+  std::vector<std::string> expected;  // substrings of the message, after "bad.yaml: "
+};
+
+class ScenarioBadYaml : public testing::TestWithParam<BadYaml> {};
+
+TEST_P(ScenarioBadYaml, IsRejectedNamingKeyAndValue) {
+  const std::string msg = error_of([] { load_scenario_string(GetParam().yaml, "bad.yaml"); });
+  EXPECT_EQ(msg.rfind("bad.yaml: ", 0), 0u) << msg;
+  for (const std::string& e : GetParam().expected) EXPECT_THAT(msg, HasSubstr(e));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenario, ScenarioBadYaml,
+    testing::Values(
+        BadYaml{"TypoKey", "rig:\n  handle:\n    sector_radus: 0.1\n",
+                {"unknown key 'rig.handle.sector_radus' (did you mean 'rig.handle.sector_radius'?)", "line 3"}},
+        BadYaml{"UnknownSection", "control:\n  coupling: {}\n",
+                {"unknown key 'control'", "seed, rig, coupling, task, protocol"}},
+        BadYaml{"DottedKey", "rig.control_dt: 0.002\n", {"'rig.control_dt'", "nested maps"}},
+        BadYaml{"StringForNumber", "task:\n  x_max: abc\n", {"task.x_max: expected a number, got 'abc'"}},
+        BadYaml{"QuotedNumber", "task: {x_max: '0.01'}\n", {"task.x_max: expected a number, got the string '0.01'"}},
+        BadYaml{"NegativeDuration", "task: {trial_duration: -5}\n", {"task.trial_duration", "-5"}},
+        BadYaml{"NaN", "task: {x_max: .nan}\n", {"task.x_max", "nan"}},
+        BadYaml{"Inf", "rig: {control_dt: .inf}\n", {"rig.control_dt = inf"}},
+        BadYaml{"InfGain", "coupling: {pid: {kp: .inf}}\n", {"coupling.pid.kp = inf"}},
+        BadYaml{"NaNWeight", "task: {decision_weights: [1, .nan, 1]}\n", {"task.decision_weights[1]", "nan"}},
+        BadYaml{"ListForMap", "rig: [1, 2]\n", {"rig: expected a map of handle, object", "got a list"}},
+        BadYaml{"ScalarForMap", "task: 5\n", {"task: expected a map of scroll_speed", "got '5'"}},
+        BadYaml{"MapForScalar", "seed: {a: 1}\n", {"seed: expected an integer >= 0, got a map"}},
+        BadYaml{"ListForScalar", "rig: {object: {mass: [1]}}\n", {"rig.object.mass: expected a number, got a list"}},
+        BadYaml{"EmptyValue", "protocol:\n  dyads:\n", {"protocol.dyads: expected an integer, got an empty value"}},
+        BadYaml{"ProbabilityOutOfRange", "protocol: {order_a_probability: 1.5}\n",
+                {"protocol.order_a_probability = 1.5: must be a number in [0, 1]"}},
+        BadYaml{"NoDyads", "protocol: {dyads: 0}\n", {"protocol.dyads = 0: must be"}},
+        BadYaml{"FractionalInt", "rig: {substeps: 2.5}\n", {"rig.substeps: expected an integer, got '2.5'"}},
+        BadYaml{"FractionalChoices", "task: {choices_per_trial: 3.0}\n",
+                {"task.choices_per_trial: expected an integer, got '3.0'"}},
+        BadYaml{"IntOutOfRange", "rig: {substeps: 99999999999}\n", {"rig.substeps", "'99999999999' (out of range)"}},
+        BadYaml{"NegativeSeed", "seed: -1\n", {"seed: expected an integer >= 0, got '-1'"}},
+        BadYaml{"ShortWeights", "task: {decision_weights: [1, 2]}\n",
+                {"task.decision_weights: expected a list of 3 numbers", "got a list of 2"}},
+        BadYaml{"UnknownScheme", "task: {decision_scheme: random}\n",
+                {"task.decision_scheme: expected one of balanced, independent, got 'random'"}},
+        BadYaml{"AboveNyquist", "coupling: {velocity: {cutoff_hz: 600}}\n",
+                {"coupling.velocity.cutoff_hz = 600: must be <= 1/(2 rig.control_dt) = 500 Hz"}},
+        BadYaml{"DuplicateKey", "seed: 1\nseed: 2\n", {"duplicate key 'seed'", "line 2"}},
+        BadYaml{"Empty", "", {"empty scenario"}},
+        BadYaml{"CommentsOnly", "# nothing\n", {"empty scenario"}},
+        BadYaml{"NotYaml", "{{{", {"not valid YAML", "line 1"}},
+        BadYaml{"TopLevelScalar", "42\n", {"the top level must be a map", "got '42'"}},
+        BadYaml{"TopLevelList", "- seed\n", {"the top level must be a map", "got a list"}},
+        BadYaml{"TwoDocuments", "seed: 1\n---\nseed: 2\n", {"expected one YAML document, got 2"}}),
+    [](const testing::TestParamInfo<BadYaml>& info) { return std::string(info.param.name); });
+
+TEST(Scenario, BadFilesAreRejectedNamingTheFile) {
+  const std::filesystem::path missing = std::filesystem::path(testing::TempDir()) / "missing.yaml";
+  EXPECT_THAT(error_of([&] { load_scenario_file(missing); }),
+              HasSubstr("missing.yaml: cannot read the scenario: no such file"));
+  EXPECT_THAT(error_of([&] { load_scenario_file(testing::TempDir()); }), HasSubstr("is a directory"));
+  const std::filesystem::path empty = write_temp("scenario_test_empty.yaml", "");
+  EXPECT_THAT(error_of([&] { load_scenario_file(empty); }),
+              HasSubstr("scenario_test_empty.yaml: empty scenario"));
+  const std::filesystem::path garbage = write_temp("scenario_test_garbage.yaml", "{{{");
+  EXPECT_THAT(error_of([&] { load_scenario_file(garbage); }),
+              HasSubstr("scenario_test_garbage.yaml: not valid YAML"));
+  const std::filesystem::path bad =
+      write_temp("scenario_test_bad.yaml", "rig:\n  handle:\n    sector_radius: abc\n");
+  EXPECT_THAT(error_of([&] { load_scenario_file(bad); }),
+              HasSubstr("scenario_test_bad.yaml: rig.handle.sector_radius: expected a number, got 'abc' (line 3)"));
+}
+
+TEST(Scenario, BadOverridesAreRejectedNamingTheAssignment) {
+  Scenario s;
+  const auto set = [&](const char* a) { return error_of([&] { apply_override(s, a); }); };
+  EXPECT_EQ(set("task.x_max"), "--set task.x_max: expected key.path=value (no '=')");
+  EXPECT_THAT(set("=1"), HasSubstr("no key before '='"));
+  EXPECT_EQ(set("task.x_mx=1"), "--set task.x_mx=1: unknown key 'task.x_mx' (did you mean 'task.x_max'?)");
+  EXPECT_EQ(set("task.x_max=abc"), "--set task.x_max=abc: task.x_max: expected a number, got 'abc'");
+  EXPECT_THAT(set("rig=1"), HasSubstr("'rig' is a group of keys"));
+  EXPECT_THAT(set("rig.hndle.mass=1"), HasSubstr("unknown key 'rig.hndle.mass' (did you mean 'rig.handle'?)"));
+  EXPECT_THAT(set("seed="), HasSubstr("--set seed=: seed: expected an integer >= 0, got an empty value"));
+  EXPECT_THAT(set("seed=-3"), HasSubstr("seed: expected an integer >= 0, got '-3'"));
+  EXPECT_THAT(set("task.decision_weights=[1,2"),
+              HasSubstr("task.decision_weights: the value '[1,2' is not valid YAML"));
+  EXPECT_THAT(set("task.decision_weights=[1,1,1,1]"), HasSubstr("got a list of 4"));
+  EXPECT_THAT(set("task.decision_scheme=fair"), HasSubstr("got 'fair'"));
+  expect_same(s, Scenario{});  // failed overrides change nothing
+}
+
+TEST(Scenario, ValidationAfterOverridesBlamesTheOverride) {
+  const std::vector<std::string> bad_x = {"seed=2", "task.x_max=-1"};
+  EXPECT_EQ(error_of([&] { resolve_scenario({}, bad_x); }),
+            "--set task.x_max=-1: task.x_max must be finite and > 0 (got -1)");
+  // The message names capstan_radius, which no --set touched: blame them all.
+  const std::vector<std::string> bad_sector = {"seed=2", "rig.handle.sector_radius=0.004"};
+  EXPECT_THAT(error_of([&] { resolve_scenario(kScenarioDir / "smoke.yaml", bad_sector); }),
+              HasSubstr("--set seed=2 --set rig.handle.sector_radius=0.004: rig.handle.capstan_radius = 0.005"));
+  const std::vector<std::string> bad_weight = {"task.decision_weights=[1,-1,1]"};
+  EXPECT_THAT(error_of([&] { resolve_scenario({}, bad_weight); }),
+              HasSubstr("--set task.decision_weights=[1,-1,1]: task.decision_weights[1] (ONE)"));
+}
+
+}  // namespace
+}  // namespace dyadsim::scenarios

@@ -1,0 +1,126 @@
+#include "scenarios/trial.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+
+#include "scenarios/screen.h"
+#include "scenarios/trial_io.h"
+
+namespace dyadsim::scenarios {
+namespace {
+
+using controllers::Condition;
+
+// A short trial holding one choice of each decision type.
+Scenario short_scenario() {
+  Scenario s;
+  s.task.trial_duration = 25.0;
+  s.task.choices_per_trial = 3;
+  return s;
+}
+
+// A scripted finger (300 N/m) through the coupling ends within this of its branch.
+constexpr double kBranchTol = 0.005;  // m, the paper's "green" band
+
+std::string events_csv(const TrialLog& log) {
+  std::ostringstream os;
+  write_events_csv(log, os);
+  return os.str();
+}
+
+std::string samples_csv(const TrialLog& log) {
+  std::ostringstream os;
+  write_samples_csv(log, os);
+  return os.str();
+}
+
+TEST(Trial, EveryConditionRunsToTheEndWithTheTasksEvents) {
+  const Scenario sc = short_scenario();
+  for (Condition c : controllers::kAllConditions) {
+    const TrialLog log = run_trial(sc, single_trial(3, c), scripted_agents(), {.keep_samples = true});
+    ASSERT_TRUE(log.ok()) << to_string(c) << ": " << log.diagnostics.what;
+    EXPECT_DOUBLE_EQ(log.duration, sc.task.trial_duration);
+    EXPECT_EQ(log.samples.size(), 25000u);
+    const auto count = [&](const std::string& kind) {
+      return std::count_if(log.events.begin(), log.events.end(), [&](const TrialEvent& e) { return e.kind == kind; });
+    };
+    EXPECT_EQ(count("choice_start"), 3);
+    EXPECT_EQ(count("fork"), 3);
+    EXPECT_EQ(count("choice_end"), 3);
+    EXPECT_GT(count("mode"), 0);  // scripted agents switch to their fork mode and back
+    EXPECT_TRUE(std::is_sorted(log.events.begin(), log.events.end(),
+                               [](const TrialEvent& a, const TrialEvent& b) { return a.time < b.time; }));
+  }
+}
+
+TEST(Trial, ScriptedAgentsTakeTheirHighlightedBranch) {
+  const Scenario sc = short_scenario();
+  const TrialSpec spec = single_trial(8, Condition::kAlone);
+  const TrialLog log = run_trial(sc, spec, scripted_agents(), {.keep_samples = true});
+  const Task task = Task::generate(sc.task, spec.key(sim::StreamPurpose::kTask));
+  for (const Choice& c : task.choices()) {
+    const double mid_hold = 0.5 * (c.hold_start + c.merge_start);
+    const TrialSample& s = log.samples.at(static_cast<size_t>(mid_hold / sc.rig.control_dt));
+    for (int h = 0; h < 2; ++h) {
+      const Highlight hl = c.highlight[h] == Highlight::kNone ? Highlight::kRight : c.highlight[h];
+      const double branch = hl == Highlight::kLeft ? -sc.task.x_max : sc.task.x_max;
+      EXPECT_NEAR(s.cursor[h], branch, kBranchTol) << "choice " << c.index << " subject " << h;
+    }
+  }
+}
+
+TEST(Trial, HiddenRobotsGetTheInformationThePartnerWouldHaveHad) {
+  EXPECT_EQ(info_slot(Condition::kHrp, 0), 0);
+  EXPECT_EQ(info_slot(Condition::kHrp, 1), 1);
+  EXPECT_EQ(info_slot(Condition::kHrp, 2), 1);  // robot of human 0
+  EXPECT_EQ(info_slot(Condition::kHrp, 3), 0);  // robot of human 1
+  EXPECT_EQ(info_slot(Condition::kHfop, 1), 1);
+  EXPECT_EQ(info_slot(Condition::kRobotAlone, 0), 0);
+}
+
+TEST(Trial, SameSeedGivesByteIdenticalLogsAndAnotherSeedDoesNot) {
+  const Scenario sc = short_scenario();
+  const auto run = [&](std::uint64_t seed) {
+    return run_trial(sc, single_trial(seed, Condition::kHrp), scripted_agents(), {.keep_samples = true});
+  };
+  const TrialLog a = run(4), b = run(4), c = run(5);
+  EXPECT_EQ(events_csv(a), events_csv(b));
+  EXPECT_EQ(samples_csv(a), samples_csv(b));
+  EXPECT_NE(samples_csv(a), samples_csv(c));
+}
+
+TEST(Trial, SamplesAreKeptOnlyWhenAsked) {
+  const TrialLog log = run_trial(short_scenario(), single_trial(1, Condition::kHfop), scripted_agents());
+  EXPECT_TRUE(log.samples.empty());
+  EXPECT_FALSE(log.events.empty());
+}
+
+TEST(Trial, DivergenceIsReportedAsAnEvent) {
+  Scenario sc = short_scenario();
+  sc.rig.divergence_speed = 1e-3;  // m/s: any tracking movement counts as runaway
+  const TrialLog log = run_trial(sc, single_trial(1, Condition::kAlone), scripted_agents());
+  EXPECT_FALSE(log.ok());
+  EXPECT_LT(log.duration, sc.task.trial_duration);
+  EXPECT_EQ(log.events.back().kind, "diverged");
+}
+
+TEST(Trial, EveryShippedScenarioLoadsAndRunsBrieflyInEveryCondition) {
+  int shipped = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(DYADSIM_SOURCE_DIR "/scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++shipped;
+    const Scenario sc = load_scenario_file(entry.path());
+    for (Condition c : controllers::kAllConditions) {
+      const TrialLog log = run_trial(sc, single_trial(sc.seed, c), scripted_agents(), {.max_duration = 2.0});
+      EXPECT_TRUE(log.ok()) << entry.path() << " " << to_string(c) << ": " << log.diagnostics.what;
+      EXPECT_DOUBLE_EQ(log.duration, 2.0);
+    }
+  }
+  EXPECT_GE(shipped, 2);  // paper.yaml and smoke.yaml at least
+}
+
+}  // namespace
+}  // namespace dyadsim::scenarios
