@@ -33,6 +33,7 @@ add_subdirectory(sim)
 add_subdirectory(controllers)
 add_subdirectory(agents)
 add_subdirectory(scenarios)
+add_subdirectory(analysis)
 add_subdirectory(apps)
 
 if(DYADSIM_TESTS)

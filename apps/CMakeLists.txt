@@ -4,7 +4,8 @@ add_executable(dyadsim
   cmd_task.cpp
   cmd_trial.cpp
   cmd_scenario.cpp
+  cmd_reproduce.cpp
   scenario_options.cpp
 )
 target_include_directories(dyadsim PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(dyadsim PRIVATE dyadsim_controllers dyadsim_scenarios CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(dyadsim PRIVATE dyadsim_analysis CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -10,5 +10,6 @@ void add_probe_command(CLI::App& app);
 void add_task_command(CLI::App& app);
 void add_trial_command(CLI::App& app);
 void add_scenario_command(CLI::App& app);
+void add_reproduce_command(CLI::App& app);
 
 }  // namespace dyadsim::apps

@@ -35,7 +35,9 @@ class ClosedLoop {
   double time() const { return rig_.time(); }
 
   // The cursor on the screen of whoever holds handle h: the position of its object.
-  double cursor(int h) const { return rig_.object(topology_.groups[topology_.group_of_handle[h]].object).position; }
+  double cursor(int h) const { return rig_.object(object_of(h)).position; }
+  double cursor_velocity(int h) const { return rig_.object(object_of(h)).velocity; }
+  int object_of(int h) const { return topology_.groups[topology_.group_of_handle[h]].object; }
 
   struct State {
     sim::RigState rig;

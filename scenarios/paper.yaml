@@ -35,3 +35,9 @@ rig:
     mass: 0.040             # kg: "40 grams", the weight of a surgical tool
     damping: 0              # N·s/m: none
   control_dt: 0.001         # s: Xenomai real-time loop at 1 kHz
+
+analysis:
+  window: 2.0               # s from the CHOICE start; the fork is at 1 s
+  initiative_fraction: 0.3  # X_TH = 30 % of the distance between the middle and a side path
+  predictor_time: 0.9       # s: predictors must decide before the motion completes
+  include_training: false   # the first trial of each condition is training

@@ -72,6 +72,13 @@ void visit_fields(S& s, V&& v) {
   v("protocol.trials_per_condition", p.trials_per_condition);
   v("protocol.order_a_probability", p.order_a_probability);
   v("protocol.robot_alone_trials", p.robot_alone_trials);
+  auto& a = s.analysis;
+  v("analysis.window", a.window);
+  v("analysis.initiative_fraction", a.initiative_fraction);
+  v("analysis.completion_fraction", a.completion_fraction);
+  v("analysis.predictor_time", a.predictor_time);
+  v("analysis.grid_step", a.grid_step);
+  v("analysis.include_training", a.include_training);
 }
 
 // Key paths and the groups (maps) above them, derived from visit_fields.
@@ -241,6 +248,13 @@ void parse(const YAML::Node& n, const Where& w, T& out) {
   out = v;
 }
 
+void parse(const YAML::Node& n, const Where& w, bool& out) {
+  const std::string text = plain_scalar(n, w, "true or false");
+  if (text == "true") out = true;
+  else if (text == "false") out = false;
+  else fail(w, "expected true or false, got '" + text + "'");
+}
+
 void parse(const YAML::Node& n, const Where& w, std::array<double, 3>& out) {
   const std::string expected = "a list of 3 numbers [SAME, ONE, OPPO]";
   if (!n.IsSequence()) fail(w, "expected " + expected + ", got " + describe(n));
@@ -270,6 +284,7 @@ void assign(Scenario& s, std::string_view key, const YAML::Node& node, const Whe
 }
 
 std::string emit(double v) { return format_number(v); }
+std::string emit(bool v) { return v ? "true" : "false"; }
 std::string emit(std::integral auto v) { return std::to_string(v); }
 std::string emit(DecisionScheme d) { return std::string(to_string(d)); }
 std::string emit(const std::array<double, 3>& w) {
@@ -341,11 +356,27 @@ void ProtocolParams::validate() const {
   if (robot_alone_trials < 0) reject("protocol.robot_alone_trials", robot_alone_trials, "an integer >= 0");
 }
 
+void AnalysisParams::validate() const {
+  auto in = [](double v, double lo, double hi, bool lo_open) {
+    return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+  };
+  if (!in(window, 0.0, 10.0, true)) reject("analysis.window", window, "in (0, 10] s");
+  if (!(in(initiative_fraction, 0.0, 1.0, true) && initiative_fraction < 1.0))
+    reject("analysis.initiative_fraction", initiative_fraction, "in (0, 1)");
+  if (!in(completion_fraction, 0.0, 1.0, true))
+    reject("analysis.completion_fraction", completion_fraction, "in (0, 1]");
+  if (!in(predictor_time, 0.0, window, true))
+    reject("analysis.predictor_time", predictor_time, "in (0, analysis.window] s");
+  if (!in(grid_step, 0.0, predictor_time, true))
+    reject("analysis.grid_step", grid_step, "in (0, analysis.predictor_time] s");
+}
+
 void Scenario::validate() const {
   rig.validate();
   control.validate();
   task.validate();
   protocol.validate();
+  analysis.validate();
   // The velocity estimator checks its cutoff against the loop's Nyquist frequency only when
   // a ClosedLoop is built (the same rule, so a run can never fail on it later).
   const double nyquist_hz = 0.5 / rig.control_dt;

@@ -51,12 +51,27 @@ struct ProtocolParams {
   void validate() const;
 };
 
+// How the analysis reads a sample of choices (paper, "CHOICE Parts analysis" and
+// "Intention predictor"; see analysis/choice.h for every definition).
+struct AnalysisParams {
+  double window = 2.0;               // s, (0, 10]: from the CHOICE start (paper: 2 s, fork at 1 s)
+  double initiative_fraction = 0.3;  // (0, 1): X_TH / X_MAX (paper: 30 %)
+  double completion_fraction = 0.9;  // (0, 1]: motion complete at this fraction of X_MAX (ours)
+  double predictor_time = 0.9;       // s, (0, window]: analysis end for predictors (paper: 0.9 s)
+  double grid_step = 0.05;           // s, (0, predictor_time]: t_start/t_stop grid step (ours)
+  bool include_training = false;     // analyse training trials too (paper: second trial only)
+
+  // Throws std::invalid_argument naming "analysis.<field>" and the bad value.
+  void validate() const;
+};
+
 struct Scenario {
   std::uint64_t seed = 1;               // every random stream is keyed by it
   sim::RigParams rig;                   // YAML: rig.*
   controllers::ControlParams control;   // YAML: coupling.* (top level, as validation names it)
   TaskParams task;                      // YAML: task.*
   ProtocolParams protocol;              // YAML: protocol.*
+  AnalysisParams analysis;              // YAML: analysis.*
 
   // Validates every part, then what no part can check alone: the velocity filter's cutoff
   // against the Nyquist frequency of the control loop. Throws std::invalid_argument naming

@@ -33,7 +33,7 @@ TrialLog run_trial(const Scenario& sc, const TrialSpec& spec, const AgentFactory
                    const TrialOptions& options) {
   TrialLog log;
   log.spec = spec;
-  const Task task = Task::generate(sc.task, spec.key(sim::StreamPurpose::kTask));
+  const Task& task = log.task.emplace(Task::generate(sc.task, spec.key(sim::StreamPurpose::kTask)));
   controllers::ClosedLoop loop(sc.rig, sc.control, spec.condition, spec.key(sim::StreamPurpose::kForceSensorNoise));
   log.topology = loop.topology();
   const int handles = log.topology.layout.handles;
@@ -85,6 +85,7 @@ TrialLog run_trial(const Scenario& sc, const TrialSpec& spec, const AgentFactory
         s.sensed_force[h] = loop.rig().sensors(h).force;
         s.motor_torque[h] = hand.motor_torque;
         s.cursor[h] = loop.cursor(h);
+        s.cursor_velocity[h] = loop.cursor_velocity(h);
         s.highlight[h] = task.highlight(info_slot(spec.condition, h), s.time);
       }
       s.path = task.at(s.time);

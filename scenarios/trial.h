@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,7 @@ struct TrialSample {
   std::array<double, sim::kMaxHandles> sensed_force{};  // N, force-sensor reading
   std::array<double, sim::kMaxHandles> motor_torque{};  // N·m, applied
   std::array<double, sim::kMaxHandles> cursor{};        // m, what that handle's holder sees
+  std::array<double, sim::kMaxHandles> cursor_velocity{};  // m/s, of that cursor's object
   PathPoint path;                                       // the path at the cursor row
   std::array<Highlight, sim::kMaxHandles> highlight{};  // what each holder's screen highlights
 };
@@ -48,6 +50,7 @@ struct TrialEvent {
 
 struct TrialLog {
   TrialSpec spec;
+  std::optional<Task> task;  // the trial's task (always set by run_trial)
   controllers::Topology topology;
   double duration = 0.0;  // s simulated
   std::vector<TrialEvent> events;   // in time order

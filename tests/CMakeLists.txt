@@ -14,8 +14,10 @@ add_executable(dyadsim_tests
   scenario_test.cpp
   protocol_test.cpp
   trial_test.cpp
+  stats_test.cpp
+  analysis_test.cpp
 )
 target_include_directories(dyadsim_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dyadsim_tests PRIVATE DYADSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(dyadsim_tests PRIVATE dyadsim_controllers dyadsim_scenarios GTest::gtest_main GTest::gmock)
+target_link_libraries(dyadsim_tests PRIVATE dyadsim_analysis GTest::gtest_main GTest::gmock)
 gtest_discover_tests(dyadsim_tests DISCOVERY_TIMEOUT 60)

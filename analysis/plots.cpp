@@ -1,0 +1,129 @@
+#include "analysis/plots.h"
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+namespace dyadsim::analysis {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+std::string value(const ordered_json& v) {
+  if (!v.is_number()) return "NaN";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v.get<double>());
+  return buf;
+}
+
+// The terminal lines for one plot: PNG, then the same plot again as SVG.
+std::string both_terminals(const std::string& name, const std::string& body) {
+  return "set terminal pngcairo size 900,560 noenhanced\nset output '" + name + ".png'\n" + body +
+         "set terminal svg size 900,560 noenhanced\nset output '" + name + ".svg'\nreplot\n";
+}
+
+}  // namespace
+
+PlotResult write_plots(const Analysis& a, const std::vector<ChoiceRecord>& records, const fs::path& dir) {
+  const fs::path plots = dir / "plots";
+  fs::create_directories(plots);
+  const ordered_json& s = a.summary;
+  std::vector<std::pair<std::string, std::string>> scripts;  // name, gnuplot body
+
+  {  // Figure 3: performance by condition × decision type, mean ± SD.
+    std::ofstream d(plots / "performance.dat");
+    d << "# condition SAME_mean SAME_sd ONE_mean ONE_sd OPPO_mean OPPO_sd\n";
+    for (const char* c : {"ALONE", "HFOP", "HRP", "ROBOT_ALONE"}) {
+      d << c;
+      for (const char* t : {"SAME", "ONE", "OPPO"})
+        d << ' ' << value(s["performance"][c][t]["mean"]) << ' ' << value(s["performance"][c][t]["sd"]);
+      d << '\n';
+    }
+    scripts.push_back({"performance",
+                       "set title 'Performance by condition and decision type (mean ± SD)'\n"
+                       "set style data histogram\nset style histogram errorbars gap 2 lw 1\n"
+                       "set style fill solid 0.6 border -1\nset yrange [0:1]\nset ylabel 'performance'\n"
+                       "set key top left\n"
+                       "plot 'performance.dat' using 2:3:xtic(1) title 'SAME', '' using 4:5 title 'ONE', "
+                       "'' using 6:7 title 'OPPO'\n"});
+  }
+  {  // Predictor accuracy vs analysis time.
+    std::ofstream d(plots / "accuracy_vs_time.dat");
+    d << "# t XT XM VT VM FM SRMS 1C\n";
+    const AccuracyCurve& c = a.accuracy_curve;
+    for (size_t i = 0; i < c.time.size(); ++i) {
+      d << c.time[i];
+      for (const auto& p : c.predictors) d << ' ' << p[i];
+      d << ' ' << c.first_crossing[i] << '\n';
+    }
+    std::string plot = "plot";
+    const char* names[] = {"XT", "XM", "VT", "VM", "FM", "SRMS", "1C"};
+    for (int i = 0; i < 7; ++i)
+      plot += std::string(i ? "," : "") + " 'accuracy_vs_time.dat' using 1:" + std::to_string(i + 2) +
+              " with linespoints title '" + names[i] + "'";
+    scripts.push_back({"accuracy_vs_time",
+                       "set title 'Predictor accuracy vs analysis time (HFOP)'\nset xlabel 'analysis time after CHOICE start (s)'\n"
+                       "set ylabel 'accuracy'\nset yrange [0:1]\nset key bottom right\nset arrow from 0.9,0 to 0.9,1 nohead dt 2\n" +
+                           plot + "\n"});
+  }
+  {  // 1C accuracy and crossing time vs threshold.
+    std::ofstream d(plots / "first_crossing_vs_threshold.dat");
+    d << "# threshold_fraction accuracy mean_time_s\n";
+    for (const FirstCrossing& f : a.threshold_sweep) d << f.threshold_fraction << ' ' << f.accuracy << ' ' << f.mean_time << '\n';
+    scripts.push_back({"first_crossing_vs_threshold",
+                       "set title 'First crossing (1C): accuracy and mean crossing time vs threshold'\n"
+                       "set xlabel 'X_TH / X_MAX'\nset ylabel 'accuracy'\nset y2label 'mean crossing time (s)'\n"
+                       "set ytics nomirror\nset y2tics\nset yrange [0:1]\nset key bottom right\n"
+                       "plot 'first_crossing_vs_threshold.dat' using 1:2 with linespoints title 'accuracy', "
+                       "'' using 1:3 axes x1y2 with linespoints title 'mean crossing time'\n"});
+  }
+  {  // Start times of leaders and followers (HFOP and HRP): histograms, 50 ms bins.
+    constexpr double kBin = 0.05;
+    constexpr int kBins = 40;  // 0 to 2 s
+    std::array<std::array<int, kBins>, 4> counts{};  // HFOP leader, follower, HRP leader, follower
+    for (const ChoiceRecord& r : records) {
+      if (r.leader < 0 || !std::isfinite(r.performance)) continue;  // analysed two-partner choices
+      const int base = r.condition == controllers::Condition::kHfop ? 0 : 2;
+      for (int p = 0; p < 2; ++p) {
+        const int bin = static_cast<int>(std::floor(r.start_time[p] / kBin));
+        if (std::isfinite(r.start_time[p]) && bin >= 0 && bin < kBins) ++counts[base + (p == r.leader ? 0 : 1)][bin];
+      }
+    }
+    std::ofstream d(plots / "start_times.dat");
+    d << "# bin_centre_s HFOP_leader HFOP_follower HRP_leader HRP_follower\n";
+    for (int b = 0; b < kBins; ++b) {
+      d << (b + 0.5) * kBin;
+      for (const auto& c : counts) d << ' ' << c[b];
+      d << '\n';
+    }
+    scripts.push_back({"start_times",
+                       "set title 'Starting times of leaders and followers (analysed choices)'\n"
+                       "set xlabel 'start time after CHOICE start (s)'\nset ylabel 'choices per 50 ms'\n"
+                       "set key top left\n"
+                       "plot 'start_times.dat' using 1:2 with steps lw 2 title 'HFOP leader', "
+                       "'' using 1:3 with steps lw 2 dt 2 title 'HFOP follower', "
+                       "'' using 1:4 with steps lw 2 title 'HRP leader', "
+                       "'' using 1:5 with steps lw 2 dt 2 title 'HRP follower'\n"});
+  }
+
+  PlotResult out;
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+    out.warning = "gnuplot not found: plot data and scripts written to plots/, no images (apt-get install gnuplot-nox)";
+  }
+  for (const auto& [name, body] : scripts) {
+    std::ofstream(plots / (name + ".gp")) << both_terminals(name, body);
+    if (!out.warning.empty()) continue;
+    const std::string cmd = "cd '" + plots.string() + "' && gnuplot '" + name + ".gp' > /dev/null 2>&1";
+    if (std::system(cmd.c_str()) != 0) {
+      out.warning = "gnuplot failed on plots/" + name + ".gp";
+      continue;
+    }
+    out.images.push_back("plots/" + name + ".png");
+  }
+  return out;
+}
+
+}  // namespace dyadsim::analysis

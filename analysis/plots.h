@@ -1,0 +1,22 @@
+// The report's plots, drawn by gnuplot (Debian's gnuplot-nox). Each plot's data (.dat) and
+// script (.gp) are written beside it, so a user can edit and redraw it by hand.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "analysis/summary.h"
+
+namespace dyadsim::analysis {
+
+struct PlotResult {
+  std::vector<std::string> images;  // file names relative to the output folder
+  std::string warning;              // non-empty if gnuplot is missing or failed
+};
+
+// Writes DIR/plots/*.dat, *.gp and runs gnuplot to draw *.png and *.svg.
+PlotResult write_plots(const Analysis& a, const std::vector<ChoiceRecord>& records,
+                       const std::filesystem::path& dir);
+
+}  // namespace dyadsim::analysis

@@ -1,0 +1,65 @@
+// dyadsim reproduce: the paper's whole experiment with a scenario, analysed as the paper
+// did, with the paper's tables side by side with the simulated ones.
+#include <chrono>
+#include <iostream>
+#include <thread>
+
+#include "analysis/experiment.h"
+#include "analysis/plots.h"
+#include "analysis/report.h"
+#include "apps/atomic_file.h"
+#include "apps/commands.h"
+#include "apps/scenario_options.h"
+
+namespace dyadsim::apps {
+
+void add_reproduce_command(CLI::App& app) {
+  struct Options {
+    ScenarioOptions scenario;
+    int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    std::filesystem::path out = "out/reproduce";
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "reproduce",
+      "Run the paper's protocol (default: the built-in paper scenario) and analyse it as the paper did.\n"
+      "Writes DIR/choices.csv (one row per recorded choice), DIR/summary.json, DIR/report.md,\n"
+      "DIR/index.html, DIR/plots/ and DIR/scenario.resolved.yaml; prints the report.");
+  o->scenario.add_to(*cmd);
+  cmd->add_option("--jobs,-j", o->jobs, "Trials run at once (results do not depend on it)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
+  cmd->callback([o] {
+    const scenarios::Scenario sc = o->scenario.resolve();
+    std::filesystem::create_directories(o->out);
+    write_resolved_scenario(sc, o->out);
+
+    const auto start = std::chrono::steady_clock::now();
+    analysis::Experiment e = analysis::run_experiment(sc, scenarios::scripted_agents(), o->jobs);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << "dyadsim reproduce: " << e.trials << " trials, " << e.records.size() << " choices in " << seconds
+              << " s (" << o->jobs << " jobs)\n";
+
+    analysis::Analysis a = analysis::analyse(e.records, sc);
+    nlohmann::ordered_json diverged = nlohmann::ordered_json::array();
+    for (const auto& d : e.diverged) diverged.push_back({{"trial", d.trial}, {"time_s", d.time}, {"what", d.what}});
+    a.summary["diverged_trials"] = diverged;
+    a.summary["agents"] = "scripted";  // until the synthetic humans and the robot land
+    const auto findings = analysis::check_findings(a.summary);
+    const analysis::PlotResult plots = analysis::write_plots(a, e.records, o->out);
+    if (!plots.warning.empty()) std::cerr << "dyadsim reproduce: " << plots.warning << '\n';
+
+    write_file_atomic(o->out / "choices.csv", [&](std::ostream& os) { analysis::write_choices_csv(e.records, a, os); });
+    write_file_atomic(o->out / "summary.json", [&](std::ostream& os) { os << a.summary.dump(2) << '\n'; });
+    write_file_atomic(o->out / "report.md", [&](std::ostream& os) { analysis::write_report_md(a.summary, findings, os); });
+    write_file_atomic(o->out / "index.html",
+                      [&](std::ostream& os) { analysis::write_report_html(a.summary, findings, plots.images, os); });
+    analysis::write_report_md(a.summary, findings, std::cout);
+    if (!e.diverged.empty()) {
+      std::cerr << "dyadsim reproduce: " << e.diverged.size() << " trial(s) diverged and were not scored:\n";
+      for (const auto& d : e.diverged) std::cerr << "  " << d.trial << " at " << d.time << " s: " << d.what << '\n';
+      throw CLI::RuntimeError(3);
+    }
+  });
+}
+
+}  // namespace dyadsim::apps

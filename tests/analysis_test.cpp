@@ -1,0 +1,225 @@
+// The analysis definitions on windows and logs whose answers are known.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "analysis/experiment.h"
+#include "analysis/extract.h"
+#include "analysis/predictors.h"
+#include "analysis/report.h"
+#include "analysis/summary.h"
+#include "scenarios/protocol.h"
+
+namespace dyadsim::analysis {
+namespace {
+
+using controllers::Condition;
+using scenarios::DecisionType;
+
+constexpr double kXMax = 0.025;             // m
+constexpr double kXTh = 0.3 * kXMax;        // m
+constexpr double kXComplete = 0.9 * kXMax;  // m
+constexpr double kDt = 0.001;               // s
+constexpr double kTimeTol = 1.5e-3;         // s: one sample, plus rounding
+
+// A two-partner window: partner p moves from 0 to side·X_MAX along a ramp that starts at
+// start[p] and lasts 0.5 s; the cursor is their mean; forces push toward each side.
+ChoiceRecord ramp_record(std::array<double, 2> start, std::array<Side, 2> side, std::array<Side, 2> told) {
+  ChoiceRecord r;
+  r.partners = 2;
+  r.told = told;
+  r.decision_type = told[0] == told[1] ? DecisionType::kSame : DecisionType::kOppo;
+  ChoiceWindow& w = r.window;
+  w.dt = kDt;
+  w.t0 = kDt;
+  for (int k = 0; k < 2000; ++k) {
+    const double t = w.time(k);
+    double mean = 0.0, mean_v = 0.0;
+    for (int p = 0; p < 2; ++p) {
+      const double u = std::clamp((t - start[p]) / 0.5, 0.0, 1.0);
+      w.position[p].push_back(side[p] * kXMax * u);
+      w.force[p].push_back(u > 0 && u < 1 ? side[p] * 0.5 : 0.0);
+      mean += 0.5 * side[p] * kXMax * u;
+      mean_v += (u > 0 && u < 1) ? 0.5 * side[p] * kXMax / 0.5 : 0.0;
+    }
+    w.cursor.push_back(mean);
+    w.cursor_velocity.push_back(mean_v);
+    w.target.push_back(0.0);
+  }
+  return r;
+}
+
+TEST(ScoreChoice, StartTimesFirstCrossingCompletionAndLeaderFollowTheDefinitions) {
+  // Both go right; partner 1 starts 0.2 s earlier.
+  ChoiceRecord r = ramp_record({0.8, 0.6}, {1, 1}, {1, 1});
+  score_choice(r, kXTh, kXComplete);
+  EXPECT_EQ(r.chosen, 1);
+  // A ramp of 25 mm over 0.5 s crosses 7.5 mm 0.15 s after it starts.
+  EXPECT_NEAR(r.start_time[0], 0.95, kTimeTol);
+  EXPECT_NEAR(r.start_time[1], 0.75, kTimeTol);
+  EXPECT_NEAR(r.first_crossing_time, 0.75, kTimeTol);
+  EXPECT_EQ(r.first_crossing_side, 1);
+  // The cursor (mean) reaches 22.5 mm when the later ramp is 80 % done: 0.8 + 0.4 s.
+  EXPECT_NEAR(r.completion_time, 1.2, kTimeTol);
+  EXPECT_EQ(r.leader, 1);  // both told right: the first to start leads
+}
+
+TEST(ScoreChoice, InOppoTheLeaderIsThePartnerWhoseSideWasTaken) {
+  // Told opposite sides; partner 0 yields: both end right, partner 0 starts first (left),
+  // then turns. Modelled as: partner 1 goes right early; partner 0 follows later.
+  ChoiceRecord r = ramp_record({0.9, 0.7}, {1, 1}, {-1, 1});
+  score_choice(r, kXTh, kXComplete);
+  EXPECT_EQ(r.chosen, 1);
+  EXPECT_EQ(r.leader, 1);
+  // Had the earlier starter been told the other side, it would still not lead.
+  ChoiceRecord q = ramp_record({0.7, 0.9}, {1, 1}, {-1, 1});
+  score_choice(q, kXTh, kXComplete);
+  EXPECT_EQ(q.leader, 1);
+}
+
+TEST(ScoreChoice, RmsIsTheDistanceToTheTargetPath) {
+  ChoiceRecord r = ramp_record({0.8, 0.8}, {1, 1}, {1, 1});
+  for (double& x : r.window.cursor) x = 0.004;  // 4 mm off a target at 0
+  score_choice(r, kXTh, kXComplete);
+  EXPECT_NEAR(r.rms, 0.004, 1e-15);
+  std::vector<ChoiceRecord> v(2, r);
+  v[1].rms = 0.008;
+  std::vector<ChoiceRecord*> p = {&v[0], &v[1]};
+  EXPECT_DOUBLE_EQ(assign_performance(p), 0.008);
+  EXPECT_NEAR(v[0].performance, 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(v[1].performance, 0.0);
+}
+
+TEST(Predictors, ValuesFollowThePapersFormulas) {
+  const ChoiceRecord r = ramp_record({0.2, 0.2}, {1, 1}, {1, 1});
+  // Cursor = 25 mm × (t − 0.2)/0.5 on [0.2, 0.7].
+  EXPECT_NEAR(predictor_value(r, Predictor::kXT, 0.0, 0.45), kXMax * 0.5, 1e-4);
+  EXPECT_NEAR(predictor_value(r, Predictor::kXM, 0.2, 0.7), kXMax * 0.5, 1e-4);
+  EXPECT_NEAR(predictor_value(r, Predictor::kVT, 0.0, 0.45), kXMax / 0.5, 1e-9);
+  EXPECT_NEAR(predictor_value(r, Predictor::kVM, 0.3, 0.6), kXMax / 0.5, 1e-9);
+  EXPECT_NEAR(predictor_value(r, Predictor::kFM, 0.3, 0.6), 1.0, 1e-12);  // 0.5 N each
+  // A symmetric ramp has zero signed RMS; a front-loaded window leans to its side.
+  EXPECT_NEAR(predictor_value(r, Predictor::kSRMS, 0.2, 0.7), 0.0, 1e-9);
+  EXPECT_GT(predictor_value(r, Predictor::kSRMS, 0.0, 0.5), 0.0);
+}
+
+TEST(Predictors, GridSearchFindsTheEarliestWindowThatPredicts) {
+  // Half the choices go left, half right; moves start at 0.5 s: XT predicts from 0.55 s on.
+  std::vector<ChoiceRecord> rs;
+  for (int i = 0; i < 20; ++i) {
+    const Side s = i % 2 ? 1 : -1;
+    ChoiceRecord r = ramp_record({0.5, 0.5}, {s, s}, {s, s});
+    r.dyad = i % 4;
+    score_choice(r, kXTh, kXComplete);
+    rs.push_back(r);
+  }
+  std::vector<const ChoiceRecord*> p;
+  for (const auto& r : rs) p.push_back(&r);
+  const PredictorFit f = fit_predictor(p, Predictor::kXT, 0.9, 0.05);
+  EXPECT_DOUBLE_EQ(f.accuracy, 1.0);
+  EXPECT_NEAR(f.t_stop, 0.55, 1e-9);
+  EXPECT_DOUBLE_EQ(f.cv_accuracy, 1.0);
+  const FirstCrossing c = first_crossing(p, 0.3, kXMax, 2.0);
+  EXPECT_DOUBLE_EQ(c.accuracy, 1.0);
+  EXPECT_NEAR(c.mean_time, 0.65, kTimeTol);
+  // Crossings after `until` count as wrong.
+  EXPECT_DOUBLE_EQ(first_crossing(p, 0.3, kXMax, 0.6).accuracy, 0.0);
+}
+
+// A short scenario: one dyad, one choice of each type per trial, no robot runs.
+scenarios::Scenario smoke() {
+  scenarios::Scenario s;
+  s.protocol.dyads = 2;
+  s.protocol.robot_alone_trials = 1;
+  s.task.trial_duration = 25.0;
+  s.task.choices_per_trial = 3;
+  return s;
+}
+
+TEST(Extract, ScriptedAgentsAloneChooseTheirOwnHighlight) {
+  const scenarios::Scenario sc = smoke();
+  const auto log = scenarios::run_trial(sc, scenarios::single_trial(2, Condition::kAlone), scenarios::scripted_agents(),
+                                        {.keep_samples = true});
+  const auto records = extract_choices(log, sc);
+  ASSERT_EQ(records.size(), 2u * 3u);  // two subjects, three choices
+  for (const ChoiceRecord& r : records) {
+    const Side expected = r.told[0] != 0 ? r.told[0] : 1;  // scripted default: right
+    EXPECT_EQ(r.chosen, expected);
+    EXPECT_EQ(r.first_crossing_side, expected);
+    EXPECT_EQ(r.partners, 1);
+    EXPECT_EQ(r.leader, -1);
+    // The scripted finger aims 0.1 s ahead: it starts to move before the fork, at 1 s.
+    EXPECT_GT(r.first_crossing_time, 0.9);
+    EXPECT_LT(r.first_crossing_time, 1.5);
+    EXPECT_LT(r.rms, 0.005);
+  }
+}
+
+TEST(Extract, DivergedOrSampleLessLogsAreNotScored) {
+  scenarios::Scenario sc = smoke();
+  const auto log = scenarios::run_trial(sc, scenarios::single_trial(2, Condition::kAlone), scenarios::scripted_agents());
+  EXPECT_THROW(extract_choices(log, sc), std::invalid_argument);  // no samples
+  sc.rig.divergence_speed = 1e-3;
+  const auto bad = scenarios::run_trial(sc, scenarios::single_trial(2, Condition::kAlone), scenarios::scripted_agents(),
+                                        {.keep_samples = true});
+  EXPECT_THROW(extract_choices(bad, sc), std::invalid_argument);
+}
+
+TEST(Experiment, SummaryHasEveryKeyAndCountsAndIsTheSameForAnyJobs) {
+  const scenarios::Scenario sc = smoke();
+  Experiment one = run_experiment(sc, scenarios::scripted_agents(), 1);
+  Experiment two = run_experiment(sc, scenarios::scripted_agents(), 2);
+  const Analysis a = analyse(one.records, sc), b = analyse(two.records, sc);
+  std::ostringstream ca, cb;
+  write_choices_csv(one.records, a, ca);
+  write_choices_csv(two.records, b, cb);
+  EXPECT_EQ(ca.str(), cb.str());
+  EXPECT_EQ(a.summary.dump(), b.summary.dump());
+
+  const auto& s = a.summary;
+  // Recorded: 2 dyads × 2 trials × 3 choices × units (1 HFOP, 2 HRP, 2 ALONE) + 1 robot run.
+  EXPECT_EQ(s["choices_recorded"]["HFOP"], 12);
+  EXPECT_EQ(s["choices_recorded"]["HRP"], 24);
+  EXPECT_EQ(s["choices_recorded"]["ALONE"], 24);
+  EXPECT_EQ(s["choices_recorded"]["ROBOT_ALONE"], 3);
+  EXPECT_EQ(s["choices_analysed"], 6 + 12 + 12 + 3);
+  for (const char* k : {"XT", "XM", "VT", "VM", "FM", "SRMS"}) {
+    EXPECT_TRUE(s["predictors"][k].contains("accuracy")) << k;
+    EXPECT_TRUE(s["predictors"][k].contains("t_start_s")) << k;
+    EXPECT_TRUE(s["predictors"][k].contains("t_stop_s")) << k;
+  }
+  EXPECT_TRUE(s["predictors"]["1C"].contains("threshold_fraction"));
+  EXPECT_TRUE(s["predictors"]["1C"].contains("mean_time_s"));
+  EXPECT_TRUE(s.contains("motions_completed_at_0_9s_fraction"));
+  for (const char* c : {"HFOP", "HRP", "ALONE", "ROBOT_ALONE"})
+    for (const char* t : {"SAME", "ONE", "OPPO"})
+      for (const char* f : {"mean", "sd", "n"}) EXPECT_TRUE(s["performance"][c][t].contains(f)) << c << t << f;
+  EXPECT_EQ(s["t_tests"].size(), 9u + 9u + 2u);
+  for (const auto& t : s["t_tests"])
+    for (const char* f : {"a", "b", "t", "df", "p", "p_welch"}) EXPECT_TRUE(t.contains(f));
+  for (const char* c : {"HFOP", "HRP"})
+    for (const char* f : {"leader_mean_s", "follower_mean_s", "p"}) EXPECT_TRUE(s["start_times"][c].contains(f));
+  for (const char* f : {"human_lead_fraction", "robot_lead_fraction", "p"}) EXPECT_TRUE(s["dominance"].contains(f));
+
+  // Every performance in the summary is recomputable from the records.
+  double sum = 0.0;
+  int n = 0;
+  for (const ChoiceRecord& r : one.records)
+    if (!r.training && r.condition == Condition::kAlone && r.decision_type == DecisionType::kSame) {
+      sum += r.performance;
+      ++n;
+    }
+  EXPECT_EQ(s["performance"]["ALONE"]["SAME"]["n"], n);
+  EXPECT_NEAR(s["performance"]["ALONE"]["SAME"]["mean"].get<double>(), sum / n, 1e-12);
+
+  const auto findings = check_findings(s);
+  EXPECT_EQ(findings.size(), 28u);
+  std::ostringstream md;
+  write_report_md(s, findings, md);
+  EXPECT_THAT(md.str(), testing::HasSubstr("of the paper's 28 findings"));
+}
+
+}  // namespace
+}  // namespace dyadsim::analysis
