@@ -51,8 +51,9 @@ class Agent {
   // The finger force (N, + = rightward) for the coming control tick.
   virtual double act(const Observation& obs) = 0;
   // A short name of the agent's current mode ("" if it has none); the runner logs every
-  // change as an event.
+  // change as an event, with the cause of the last transition.
   virtual std::string_view mode() const { return {}; }
+  virtual std::string_view transition_cause() const { return {}; }
 };
 
 }  // namespace dyadsim::agents

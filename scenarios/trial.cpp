@@ -69,7 +69,10 @@ TrialLog run_trial(const Scenario& sc, const TrialSpec& spec, const AgentFactory
       force[h] = agents[h]->act(obs);
       const std::string_view mode = agents[h]->mode();
       if (mode != modes[h]) {
-        agent_events.push_back({t, "mode", -1, h, modes[h] + "->" + std::string(mode)});
+        std::string detail = modes[h] + "->" + std::string(mode);
+        if (const std::string_view cause = agents[h]->transition_cause(); !cause.empty())
+          detail.append(" (").append(cause).append(")");
+        agent_events.push_back({t, "mode", -1, h, std::move(detail)});
         modes[h] = mode;
       }
     }
