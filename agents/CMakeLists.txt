@@ -1,5 +1,7 @@
 # agents: synthetic subjects and the robot partner. Observation in, finger force out.
 add_library(dyadsim_agents
   scripted.cpp
+  human.cpp
+  population.cpp
 )
 target_link_libraries(dyadsim_agents PUBLIC dyadsim_controllers)

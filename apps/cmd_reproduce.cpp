@@ -10,6 +10,7 @@
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
 #include "apps/scenario_options.h"
+#include "scenarios/agent_factory.h"
 
 namespace dyadsim::apps {
 
@@ -17,6 +18,7 @@ void add_reproduce_command(CLI::App& app) {
   struct Options {
     ScenarioOptions scenario;
     int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    bool scripted = false;
     std::filesystem::path out = "out/reproduce";
   };
   auto o = std::make_shared<Options>();
@@ -28,13 +30,15 @@ void add_reproduce_command(CLI::App& app) {
   o->scenario.add_to(*cmd);
   cmd->add_option("--jobs,-j", o->jobs, "Trials run at once (results do not depend on it)")->check(CLI::Range(1, 1024));
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
+  cmd->add_flag("--scripted", o->scripted, "Scripted agents on every handle instead of the human and robot models");
   cmd->callback([o] {
     const scenarios::Scenario sc = o->scenario.resolve();
     std::filesystem::create_directories(o->out);
     write_resolved_scenario(sc, o->out);
 
     const auto start = std::chrono::steady_clock::now();
-    analysis::Experiment e = analysis::run_experiment(sc, scenarios::scripted_agents(), o->jobs);
+    analysis::Experiment e = analysis::run_experiment(
+        sc, scenarios::make_agents(sc, o->scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel), o->jobs);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "dyadsim reproduce: " << e.trials << " trials, " << e.records.size() << " choices in " << seconds
               << " s (" << o->jobs << " jobs)\n";
@@ -43,7 +47,7 @@ void add_reproduce_command(CLI::App& app) {
     nlohmann::ordered_json diverged = nlohmann::ordered_json::array();
     for (const auto& d : e.diverged) diverged.push_back({{"trial", d.trial}, {"time_s", d.time}, {"what", d.what}});
     a.summary["diverged_trials"] = diverged;
-    a.summary["agents"] = "scripted";  // until the synthetic humans and the robot land
+    a.summary["agents"] = o->scripted ? "scripted" : "model";
     const auto findings = analysis::check_findings(a.summary);
     const analysis::PlotResult plots = analysis::write_plots(a, e.records, o->out);
     if (!plots.warning.empty()) std::cerr << "dyadsim reproduce: " << plots.warning << '\n';

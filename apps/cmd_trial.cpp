@@ -4,6 +4,7 @@
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
 #include "apps/scenario_options.h"
+#include "scenarios/agent_factory.h"
 #include "scenarios/trial.h"
 #include "scenarios/trial_io.h"
 
@@ -14,6 +15,7 @@ void add_trial_command(CLI::App& app) {
     ScenarioOptions scenario;
     std::string condition = "HFOP";
     bool samples = false;
+    bool scripted = false;
     std::filesystem::path out = "out/trial";
   };
   auto o = std::make_shared<Options>();
@@ -25,12 +27,15 @@ void add_trial_command(CLI::App& app) {
       ->capture_default_str();
   o->scenario.add_to(*cmd);
   cmd->add_flag("--samples", o->samples, "Also write every 1 kHz sample");
+  cmd->add_flag("--scripted", o->scripted, "Scripted agents on every handle instead of the human and robot models");
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->callback([o] {
     const scenarios::Scenario s = o->scenario.resolve();
     const auto spec = scenarios::single_trial(s.seed, *controllers::condition_from_string(o->condition));
     const scenarios::TrialLog log =
-        scenarios::run_trial(s, spec, scenarios::scripted_agents(), {.keep_samples = o->samples});
+        scenarios::run_trial(
+        s, spec, scenarios::make_agents(s, o->scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel),
+        {.keep_samples = o->samples});
     std::filesystem::create_directories(o->out);
     write_resolved_scenario(s, o->out);
     write_file_atomic(o->out / "trial.json", [&](std::ostream& os) { scenarios::write_trial_json(log, s, os); });

@@ -24,6 +24,19 @@ namespace {
 // a group stay contiguous. Loading, overriding, emitting and scenario_keys() are derived
 // from this list. S is Scenario or const Scenario; v is called as v(key_path, field) with
 // field a double, int, std::uint64_t, std::array<double, 3> or DecisionScheme.
+// "humans.<trait><suffix>", built once per trait and kept for the program's life.
+const std::string& trait_key(int i, std::string_view suffix) {
+  static const auto keys = [] {
+    std::array<std::array<std::string, 2>, agents::kTraitCount> k;
+    for (int t = 0; t < agents::kTraitCount; ++t) {
+      const std::string base = "humans." + std::string(agents::trait_table()[t].name);
+      k[t] = {base + ".mean", base + ".sd"};
+    }
+    return k;
+  }();
+  return keys[i][suffix == ".mean" ? 0 : 1];
+}
+
 template <class S, class V>
 void visit_fields(S& s, V&& v) {
   v("seed", s.seed);
@@ -79,6 +92,10 @@ void visit_fields(S& s, V&& v) {
   v("analysis.predictor_time", a.predictor_time);
   v("analysis.grid_step", a.grid_step);
   v("analysis.include_training", a.include_training);
+  for (int i = 0; i < agents::kTraitCount; ++i) {
+    v(trait_key(i, ".mean"), s.humans.traits[i].mean);
+    v(trait_key(i, ".sd"), s.humans.traits[i].sd);
+  }
 }
 
 // Key paths and the groups (maps) above them, derived from visit_fields.
@@ -377,6 +394,7 @@ void Scenario::validate() const {
   task.validate();
   protocol.validate();
   analysis.validate();
+  humans.validate();
   // The velocity estimator checks its cutoff against the loop's Nyquist frequency only when
   // a ClosedLoop is built (the same rule, so a run can never fail on it later).
   const double nyquist_hz = 0.5 / rig.control_dt;

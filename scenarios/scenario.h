@@ -27,6 +27,7 @@
 #include <string_view>
 #include <vector>
 
+#include "agents/population.h"
 #include "controllers/closed_loop.h"
 #include "scenarios/task.h"
 #include "sim/params.h"
@@ -72,6 +73,7 @@ struct Scenario {
   TaskParams task;                      // YAML: task.*
   ProtocolParams protocol;              // YAML: protocol.*
   AnalysisParams analysis;              // YAML: analysis.*
+  agents::PopulationParams humans;      // YAML: humans.<trait>.mean / .sd
 
   // Validates every part, then what no part can check alone: the velocity filter's cutoff
   // against the Nyquist frequency of the control loop. Throws std::invalid_argument naming

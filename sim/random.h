@@ -20,6 +20,7 @@ enum class StreamPurpose : std::uint32_t {
   kProtocol = 3,
   kAgent = 4,
   kRobot = 5,
+  kTraits = 6,  // a subject's traits: the same person in every trial
   kTest = 99,
 };
 

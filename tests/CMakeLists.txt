@@ -16,6 +16,7 @@ add_executable(dyadsim_tests
   trial_test.cpp
   stats_test.cpp
   analysis_test.cpp
+  human_test.cpp
 )
 target_include_directories(dyadsim_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dyadsim_tests PRIVATE DYADSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

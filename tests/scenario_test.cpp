@@ -24,7 +24,7 @@ namespace {
 using testing::HasSubstr;
 
 // Constants, in one place.
-constexpr std::size_t kKeyCount = 48;    // fields of a Scenario, counted by hand from the headers
+constexpr std::size_t kKeyCount = 48 + 2 * agents::kTraitCount;    // fields of a Scenario, counted by hand from the headers
 constexpr int kSmokeChoices = 3;         // smoke.yaml: one fork of each decision type
 constexpr double kOdd = 0.1 + 0.2;       // 0.30000000000000004: needs all 17 digits
 const std::filesystem::path kScenarioDir = std::filesystem::path(DYADSIM_SOURCE_DIR) / "scenarios";
@@ -100,6 +100,7 @@ Scenario odd_scenario() {
   t.decision_scheme = DecisionScheme::kIndependent;
   s.protocol = {.dyads = 13, .trials_per_condition = 3, .order_a_probability = 1.0 / 3.0,
                 .robot_alone_trials = 0};
+  for (int i = 0; i < agents::kTraitCount; ++i) s.humans.traits[i].sd *= 1.0 / 3.0;
   s.analysis = {.window = 1.9, .initiative_fraction = 0.25, .completion_fraction = 0.8,
                 .predictor_time = 0.85, .grid_step = 0.025, .include_training = true};
   return s;
@@ -160,6 +161,10 @@ void expect_same(const Scenario& a, const Scenario& b) {
   DYADSIM_EXPECT_FIELD(analysis.predictor_time);
   DYADSIM_EXPECT_FIELD(analysis.grid_step);
   DYADSIM_EXPECT_INT(analysis.include_training);
+  for (int i = 0; i < agents::kTraitCount; ++i) {
+    DYADSIM_EXPECT_FIELD(humans.traits[i].mean);
+    DYADSIM_EXPECT_FIELD(humans.traits[i].sd);
+  }
 #undef DYADSIM_EXPECT_FIELD
 #undef DYADSIM_EXPECT_INT
 }

@@ -1,0 +1,137 @@
+#include "agents/human.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "agents/screen_scan.h"
+
+namespace dyadsim::agents {
+
+namespace {
+
+constexpr double kChoiceLead = 1.0;       // s: the CHOICE starts 1 s before the fork (paper)
+constexpr double kCorrectionLeak = 1.0;   // 1/s: the visual correction forgets slowly
+constexpr double kForkRescan = 0.1;       // s: how often to look for a fork when none is visible
+constexpr double kWanderTime = 0.3;       // s: correlation time of the intent's wander
+
+double branch(const PathSample& p, int side) { return !p.forked ? p.centre : (side < 0 ? p.left : p.right); }
+
+}  // namespace
+
+Human::Human(const HumanTraits& traits, const HumanContext& ctx, sim::Stream rng)
+    : traits_(traits),
+      ctx_(ctx),
+      rng_(rng),
+      seen_cursor_(traits.visual_delay, ctx.dt),
+      felt_force_(traits.haptic_delay, ctx.dt) {}
+
+std::string_view Human::mode() const {
+  switch (state_) {
+    case State::kTrack: return "track";
+    case State::kWaiting: return "waiting";
+    case State::kLeading: return "leading";
+    case State::kFollowing: return "following";
+    case State::kDone: return "done";
+  }
+  return "?";
+}
+
+void Human::move_to(int side, double t, double x_from, double duration) {
+  side_ = side;
+  reach_ = controllers::min_jerk_from(x_from, side * ctx_.x_max, t, duration);
+  yield_timer_ = 0.0;
+}
+
+double Human::intended_position(double t, const Screen& screen) {
+  const PathSample ahead = screen.path(t + traits_.lead);
+  if (state_ == State::kLeading || state_ == State::kFollowing || state_ == State::kDone) {
+    if (reach_ && !reach_->done(t)) return reach_->at(t).position;
+    return branch(ahead, side_);
+  }
+  return ahead.forked ? 0.5 * (ahead.left + ahead.right) : ahead.centre;  // undecided: between the branches
+}
+
+double Human::act(const Observation& obs) {
+  const double t = obs.time, dt = ctx_.dt;
+  const Screen& screen = *obs.screen;
+  const double cursor = seen_cursor_.push(obs.cursor);
+  const double felt = felt_force_.push(obs.handle_force);
+
+  switch (state_) {
+    case State::kTrack: {
+      // Look for the next fork on the screen; the CHOICE starts 1 s before it.
+      if (fork_ <= t && std::fmod(t, kForkRescan) < dt) {
+        const std::optional<double> f = next_fork(screen, t);
+        fork_ = f && *f > t ? *f : 0.0;
+      }
+      if (fork_ > t && t >= fork_ - kChoiceLead) {
+        cursor_at_start_ = cursor;
+        felt_at_start_ = felt;
+        const double draw = std::max(0.05, rng_.normal(traits_.start_mean, traits_.start_sd));
+        start_time_ = fork_ - kChoiceLead + draw;
+        const Side told = screen.highlight(fork_ + 0.2);
+        side_ = told == Side::kLeft ? -1 : told == Side::kRight ? 1 : 0;
+        if (side_ == 0 && !ctx_.told_alone) start_time_ += traits_.uninformed_wait;
+        set_state(State::kWaiting, side_ ? "choice ahead, informed" : "choice ahead, no information");
+      }
+      break;
+    }
+    case State::kWaiting: {
+      // Partner initiative, seen on the cursor or felt through the handle.
+      const double moved = cursor - cursor_at_start_;
+      if (!ctx_.told_alone && std::abs(moved) > traits_.detect_fraction * ctx_.x_max) {
+        move_to(moved > 0 ? 1 : -1, t, obs.hand_position, traits_.movement_time);
+        set_state(State::kFollowing, "partner initiative seen");
+      } else if (!ctx_.told_alone && std::abs(felt - felt_at_start_) > traits_.detect_force) {
+        // A pull by the partner shows as a change of the force it holds the handle with.
+        move_to(felt > felt_at_start_ ? -1 : 1, t, obs.hand_position, traits_.movement_time);
+        set_state(State::kFollowing, "partner initiative felt");
+      } else if (t >= start_time_) {
+        const bool informed = side_ != 0;
+        move_to(informed ? side_ : (rng_.bernoulli(0.5) ? 1 : -1), t, obs.hand_position, traits_.movement_time);
+        set_state(State::kLeading, informed ? "start time" : "no information: own choice");
+      }
+      break;
+    }
+    case State::kLeading:
+    case State::kFollowing: {
+      // Conflict: the cursor does not come its way although it keeps pushing hard toward
+      // its side: it gives way (once, and then it is done negotiating).
+      const bool stuck = (cursor - cursor_at_start_) * side_ < traits_.detect_fraction * ctx_.x_max;
+      yield_timer_ = stuck && felt * side_ > traits_.yield_force ? yield_timer_ + dt : 0.0;
+      if (yield_timer_ >= traits_.yield_time) {
+        move_to(-side_, t, obs.hand_position, traits_.movement_time);
+        set_state(State::kDone, "yielded under force");
+      }
+      [[fallthrough]];
+    }
+    case State::kDone:
+      if (!screen.path(t).forked && t > fork_ + 0.5) {
+        reach_.reset();
+        set_state(State::kTrack, "choice over");
+      }
+      break;
+  }
+
+  // The seen tracking error (the path under the cursor, as seen a visual delay ago).
+  const PathSample under = screen.path(t - traits_.visual_delay);
+  const int side = side_ != 0 ? side_ : 1;
+  const double error = (under.forked ? branch(under, side) : under.centre) - cursor;
+  correction_ += dt * (traits_.feedback_gain * error - kCorrectionLeak * correction_);
+
+  // Equilibrium-point control: the intent (the neural command) passes through muscle
+  // activation; the hand's impedance acts on it mechanically, without that lag (a lagged
+  // stiffness would be unstable). The elastic force is limited, the damping is not.
+  // Exact discretization of an Ornstein-Uhlenbeck wander of SD intent_noise.
+  const double a = std::exp(-dt / kWanderTime);
+  wander_ = a * wander_ + traits_.intent_noise * std::sqrt(1.0 - a * a) * rng_.normal();
+  const double intent = intended_position(t, screen) + correction_ + wander_;
+  equilibrium_ += (1.0 - std::exp(-dt / traits_.activation_tau)) * (intent - equilibrium_);
+  double f = std::clamp(traits_.stiffness * (equilibrium_ - obs.hand_position), -traits_.force_limit,
+                        traits_.force_limit);
+  f += (traits_.noise_floor + traits_.noise_fraction * std::abs(f)) * rng_.normal();
+  force_ = f - traits_.damping * obs.hand_velocity;
+  return force_;
+}
+
+}  // namespace dyadsim::agents

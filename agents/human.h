@@ -1,0 +1,103 @@
+// A synthetic human subject: the partner the paper's experiment needs in silico.
+//
+// Perception (only what a subject could perceive): the screen (the path ahead and the
+// subject's own highlight), the cursor through a visual delay, its own hand, and the force
+// through the handle through a haptic delay.
+//
+// Action: the hand holds an impedance (stiffness, damping, a force limit) around an
+// intended position; the command passes through muscle activation (first order) and
+// carries signal-dependent motor noise.
+// This is an equilibrium-point model: activation delays the intent, not the stiffness.
+//   BODY: the intended position is the path a little ahead (preview) plus a slow
+//   correction of the seen tracking error.
+//   CHOICE: an initiative process. The subject draws a start time from its own normal
+//   distribution (relative to the CHOICE start, the fork − 1 s). If it sees (cursor) or
+//   feels (force) the partner initiate first, it follows; otherwise, at its start time,
+//   it leads toward its side with a minimum-jerk movement (Flash & Hogan 1985). Without
+//   information (ONE) it waits longer for the partner, then picks a side. Under conflict
+//   it persists, or yields when the force it must push with stays above its yield force
+//   for its yield time (its assertiveness). Subjects told they are ALONE do not wait.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "agents/agent.h"
+#include "agents/delay_line.h"
+#include "controllers/min_jerk.h"
+#include "sim/random.h"
+
+namespace dyadsim::agents {
+
+// One subject's traits, SI units. Ranges are enforced by the population (population.h).
+struct HumanTraits {
+  double visual_delay = 0.11;    // s, [0.05, 0.25]: 80-150 ms in the literature
+  double haptic_delay = 0.05;    // s, [0.02, 0.12]: ≈ 50 ms
+  double stiffness = 250.0;      // N/m, [50, 1000]: finger-hand impedance around the intent
+  double damping = 4.0;          // N·s/m, [0.5, 10]: ζ ≈ 0.5 on the 54-68 g the hand moves
+  double force_limit = 1.5;      // N, [0.3, 5]: paper: efforts below 5 N
+  double activation_tau = 0.04;  // s, [0.01, 0.1]: muscle activation ≈ 40 ms
+  double noise_fraction = 0.05;  // [0, 0.5]: motor noise SD as a fraction of |force|
+  double noise_floor = 0.02;     // N, [0, 0.2]: motor noise SD at rest
+  double intent_noise = 0.0015;  // m, [0, 0.01]: SD of the slow wander of the intent (0.3 s
+                                 // correlation), which the visual feedback corrects
+  double lead = 0.15;            // s, [0, 0.5]: how far ahead on the path the hand aims
+  double feedback_gain = 2.0;    // 1/s, [0, 10]: correction of the seen tracking error
+  double start_mean = 0.72;      // s, [0.2, 1.5]: initiative start, from the CHOICE start
+  double start_sd = 0.12;        // s, [0.01, 0.5]
+  double movement_time = 0.65;   // s, [0.2, 1.5]: minimum-jerk reach to a branch
+  double detect_fraction = 0.3;  // [0.05, 0.9]: partner initiative seen as cursor travel / X_MAX
+  double detect_force = 0.25;    // N, [0.05, 3]: partner initiative felt: change of the handle force
+  double uninformed_wait = 0.35; // s, [0, 1.5]: extra wait for the partner without information
+  double yield_force = 1.0;      // N, [0.1, 5]: conflict: effort that makes it give way...
+  double yield_time = 0.3;       // s, [0.02, 1]: ...when sustained this long
+};
+
+struct HumanContext {
+  int subject = 0;              // for logs only
+  bool told_alone = false;      // ALONE: the subject knows it has no partner
+  double dt = 0.001;            // s, control period
+  double x_max = 0.025;         // m, branch offset (seen on the screen)
+};
+
+class Human : public Agent {
+ public:
+  Human(const HumanTraits& traits, const HumanContext& ctx, sim::Stream rng);
+  double act(const Observation& obs) override;
+  std::string_view mode() const override;
+  std::string_view transition_cause() const override { return cause_; }
+
+  enum class State { kTrack, kWaiting, kLeading, kFollowing, kDone };
+  State state() const { return state_; }
+  const HumanTraits& traits() const { return traits_; }
+
+ private:
+  void set_state(State s, std::string_view cause) {
+    state_ = s;
+    cause_ = cause;
+  }
+  void move_to(int side, double t, double x_from, double duration);
+  double intended_position(double t, const Screen& screen);
+
+  HumanTraits traits_;
+  HumanContext ctx_;
+  sim::Stream rng_;
+  DelayLine seen_cursor_, felt_force_;
+  State state_ = State::kTrack;
+  std::string_view cause_;
+  // The current choice.
+  double fork_ = 0.0;             // s, fork row time
+  double start_time_ = 0.0;       // s, own initiative time (absolute)
+  double cursor_at_start_ = 0.0;  // m, seen cursor at the CHOICE start
+  double felt_at_start_ = 0.0;    // N, felt force at the CHOICE start
+  int side_ = 0;                  // −1, +1 once committed
+  std::optional<controllers::MinJerk> reach_;
+  double yield_timer_ = 0.0;      // s above the yield force
+  // Motor state.
+  double correction_ = 0.0;       // m, integrated visual correction
+  double equilibrium_ = 0.0;      // m, the activated intent: the hand's equilibrium point
+  double wander_ = 0.0;           // m, intent noise (Ornstein-Uhlenbeck)
+  double force_ = 0.0;            // N, at the handle
+};
+
+}  // namespace dyadsim::agents

@@ -1,0 +1,29 @@
+#include "scenarios/agent_factory.h"
+
+#include "agents/human.h"
+#include "agents/scripted.h"
+
+namespace dyadsim::scenarios {
+
+agents::HumanTraits subject_traits(const Scenario& sc, int replication, int dyad, int subject) {
+  sim::Stream rng({.seed = sc.seed, .a = static_cast<std::uint32_t>(replication),
+                   .b = static_cast<std::uint32_t>(dyad), .c = static_cast<std::uint32_t>(subject),
+                   .purpose = sim::StreamPurpose::kTraits});
+  return agents::draw_traits(sc.humans, rng);
+}
+
+AgentFactory make_agents(const Scenario& sc, AgentKind kind) {
+  if (kind == AgentKind::kScripted) return scripted_agents();
+  return [sc](const TrialSpec& spec, int handle, controllers::Role role) -> std::unique_ptr<agents::Agent> {
+    if (role == controllers::Role::kRobot)
+      return std::make_unique<agents::ScriptedAgent>(agents::ScriptedParams{});
+    const agents::HumanContext ctx{.subject = handle,
+                                   .told_alone = spec.condition == controllers::Condition::kAlone,
+                                   .dt = sc.rig.control_dt,
+                                   .x_max = sc.task.x_max};
+    return std::make_unique<agents::Human>(subject_traits(sc, spec.replication, spec.dyad, handle), ctx,
+                                           sim::Stream(spec.key(sim::StreamPurpose::kAgent, static_cast<std::uint32_t>(handle))));
+  };
+}
+
+}  // namespace dyadsim::scenarios
