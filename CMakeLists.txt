@@ -34,6 +34,7 @@ add_subdirectory(controllers)
 add_subdirectory(agents)
 add_subdirectory(scenarios)
 add_subdirectory(analysis)
+add_subdirectory(render)
 add_subdirectory(apps)
 
 if(DYADSIM_TESTS)

@@ -3,5 +3,7 @@ add_library(dyadsim_agents
   scripted.cpp
   human.cpp
   population.cpp
+  robot.cpp
+  robot_machine.cpp
 )
 target_link_libraries(dyadsim_agents PUBLIC dyadsim_controllers)

@@ -8,5 +8,7 @@ add_library(dyadsim_analysis
   report.cpp
   plots.cpp
   experiment.cpp
+  calibrate.cpp
 )
-target_link_libraries(dyadsim_analysis PUBLIC dyadsim_scenarios nlohmann_json::nlohmann_json PRIVATE Boost::headers)
+find_package(yaml-cpp REQUIRED)
+target_link_libraries(dyadsim_analysis PUBLIC dyadsim_scenarios nlohmann_json::nlohmann_json PRIVATE Boost::headers yaml-cpp)

@@ -1,18 +1,28 @@
 #include "analysis/experiment.h"
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
 #include "analysis/extract.h"
+#include "analysis/stats.h"
+#include "scenarios/agent_factory.h"
 #include "scenarios/experiment.h"
 #include "scenarios/protocol.h"
 
 namespace dyadsim::analysis {
 
 Experiment run_experiment(const scenarios::Scenario& sc, const scenarios::AgentFactory& agents, int jobs,
-                          int replication) {
+                          int replication, const std::vector<controllers::Condition>& only) {
   struct Scored {
     std::vector<ChoiceRecord> records;
     std::optional<DivergedTrial> diverged;
   };
-  const auto trials = scenarios::expand_protocol(sc.protocol, sc.seed, replication);
+  auto trials = scenarios::expand_protocol(sc.protocol, sc.seed, replication);
+  if (!only.empty())
+    std::erase_if(trials, [&](const scenarios::TrialSpec& t) {
+      return std::find(only.begin(), only.end(), t.condition) == only.end();
+    });
   const auto scored = scenarios::run_trials<Scored>(
       sc, trials, agents, {.keep_samples = true}, jobs, [&sc](const scenarios::TrialLog& log) {
         Scored s;
@@ -26,6 +36,57 @@ Experiment run_experiment(const scenarios::Scenario& sc, const scenarios::AgentF
     e.records.insert(e.records.end(), s.records.begin(), s.records.end());
     if (s.diverged) e.diverged.push_back(*s.diverged);
   }
+  return e;
+}
+
+}  // namespace dyadsim::analysis
+
+namespace dyadsim::analysis {
+
+RobotFit fit_robot_start(const std::vector<ChoiceRecord>& records, const scenarios::Scenario& sc) {
+  std::vector<double> leaders;
+  for (const ChoiceRecord& r : records)
+    if (r.condition == controllers::Condition::kHfop && (sc.analysis.include_training || !r.training) && r.leader >= 0 &&
+        std::isfinite(r.start_time[r.leader]))
+      leaders.push_back(r.start_time[r.leader]);
+  RobotFit f;
+  f.n = static_cast<int>(leaders.size());
+  if (f.n < 2) throw std::invalid_argument("robot fit: fewer than 2 HFOP leaders with a start time");
+  const Summary s = summarize(leaders);
+  f.leader_mean_s = s.mean;
+  f.leader_sd_s = s.sd;
+  // Min-jerk s(u) = 10u³ − 15u⁴ + 6u⁵ reaches the initiative fraction at u*: bisection.
+  const double frac = sc.analysis.initiative_fraction;
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 60; ++i) {
+    const double u = 0.5 * (lo + hi);
+    (u * u * u * (10 - 15 * u + 6 * u * u) < frac ? lo : hi) = u;
+  }
+  f.onset_offset_s = 0.5 * (lo + hi) * sc.robot.movement_time_s;
+  f.start_time_mean_s = std::max(0.0, f.leader_mean_s - f.onset_offset_s);
+  f.start_time_sd_s = f.leader_sd_s;
+  return f;
+}
+
+Experiment run_paper_experiment(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot,
+                                scenarios::Scenario* fitted, RobotFit* fit) {
+  using controllers::Condition;
+  const auto kind = scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel;
+  Experiment e = run_experiment(sc, scenarios::make_agents(sc, kind), jobs, 0, {Condition::kHfop, Condition::kAlone});
+  scenarios::Scenario second = sc;
+  if (fit_robot) {
+    const RobotFit f = fit_robot_start(e.records, sc);
+    second.robot.start_time_mean_s = f.start_time_mean_s;
+    second.robot.start_time_sd_s = f.start_time_sd_s;
+    second.validate();
+    if (fit) *fit = f;
+  }
+  Experiment r = run_experiment(second, scenarios::make_agents(second, kind), jobs, 0,
+                                {Condition::kHrp, Condition::kRobotAlone});
+  e.records.insert(e.records.end(), r.records.begin(), r.records.end());
+  e.diverged.insert(e.diverged.end(), r.diverged.begin(), r.diverged.end());
+  e.trials += r.trials;
+  if (fitted) *fitted = second;
   return e;
 }
 

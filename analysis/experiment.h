@@ -23,7 +23,30 @@ struct Experiment {
   int trials = 0;
 };
 
+// `only`: run just the trials of these conditions (empty: the whole protocol).
 Experiment run_experiment(const scenarios::Scenario& sc, const scenarios::AgentFactory& agents, int jobs,
-                          int replication = 0);
+                          int replication = 0, const std::vector<controllers::Condition>& only = {});
+
+}  // namespace dyadsim::analysis
+
+namespace dyadsim::analysis {
+
+// The robot's start-time distribution fitted from the human-human data, as the paper did:
+// the start times of the analysed HFOP leaders. Their start time is a threshold crossing
+// (X_TH = 30 % of X_MAX); the robot's is its movement onset, so the onset is set earlier by
+// the time a minimum-jerk movement takes to cover that fraction (s(u) = 0.3 at u ≈ 0.416).
+struct RobotFit {
+  int n = 0;                         // leaders the fit came from
+  double leader_mean_s = 0.0, leader_sd_s = 0.0;
+  double onset_offset_s = 0.0;       // subtracted from the crossing mean
+  double start_time_mean_s = 0.0, start_time_sd_s = 0.0;  // the robot's fitted parameters
+};
+RobotFit fit_robot_start(const std::vector<ChoiceRecord>& records, const scenarios::Scenario& sc);
+
+// The paper's experiment: HFOP and ALONE trials first; then, if fit_robot, the robot's
+// start times are fitted from the HFOP leaders (into *fitted, which is the scenario the
+// HRP and ROBOT_ALONE trials run with). Records: the first phase's, then the second's.
+Experiment run_paper_experiment(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot,
+                                scenarios::Scenario* fitted, RobotFit* fit);
 
 }  // namespace dyadsim::analysis

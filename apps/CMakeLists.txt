@@ -5,7 +5,9 @@ add_executable(dyadsim
   cmd_trial.cpp
   cmd_scenario.cpp
   cmd_reproduce.cpp
+  cmd_robot.cpp
+  cmd_render.cpp
   scenario_options.cpp
 )
 target_include_directories(dyadsim PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(dyadsim PRIVATE dyadsim_analysis CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(dyadsim PRIVATE dyadsim_analysis dyadsim_render CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -19,6 +19,7 @@ void add_reproduce_command(CLI::App& app) {
     ScenarioOptions scenario;
     int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     bool scripted = false;
+    bool no_fit = false;
     std::filesystem::path out = "out/reproduce";
   };
   auto o = std::make_shared<Options>();
@@ -30,15 +31,19 @@ void add_reproduce_command(CLI::App& app) {
   o->scenario.add_to(*cmd);
   cmd->add_option("--jobs,-j", o->jobs, "Trials run at once (results do not depend on it)")->check(CLI::Range(1, 1024));
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
+  cmd->add_flag("--no-robot-fit", o->no_fit,
+                "Keep the scenario's robot.start_time_* instead of fitting them to the HFOP leaders");
   cmd->add_flag("--scripted", o->scripted, "Scripted agents on every handle instead of the human and robot models");
   cmd->callback([o] {
-    const scenarios::Scenario sc = o->scenario.resolve();
+    const scenarios::Scenario requested = o->scenario.resolve();
     std::filesystem::create_directories(o->out);
-    write_resolved_scenario(sc, o->out);
 
     const auto start = std::chrono::steady_clock::now();
-    analysis::Experiment e = analysis::run_experiment(
-        sc, scenarios::make_agents(sc, o->scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel), o->jobs);
+    scenarios::Scenario sc;
+    analysis::RobotFit fit;
+    const bool fit_robot = !o->no_fit;
+    analysis::Experiment e = analysis::run_paper_experiment(requested, o->scripted, o->jobs, fit_robot, &sc, &fit);
+    write_resolved_scenario(sc, o->out);  // with the fitted robot: feeding it back (with --no-robot-fit) reproduces the run
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "dyadsim reproduce: " << e.trials << " trials, " << e.records.size() << " choices in " << seconds
               << " s (" << o->jobs << " jobs)\n";
@@ -48,6 +53,13 @@ void add_reproduce_command(CLI::App& app) {
     for (const auto& d : e.diverged) diverged.push_back({{"trial", d.trial}, {"time_s", d.time}, {"what", d.what}});
     a.summary["diverged_trials"] = diverged;
     a.summary["agents"] = o->scripted ? "scripted" : "model";
+    a.summary["robot_fit"] = fit_robot ? nlohmann::ordered_json{{"from_hfop_leaders", fit.n},
+                                                                {"leader_start_mean_s", fit.leader_mean_s},
+                                                                {"leader_start_sd_s", fit.leader_sd_s},
+                                                                {"onset_offset_s", fit.onset_offset_s},
+                                                                {"start_time_mean_s", fit.start_time_mean_s},
+                                                                {"start_time_sd_s", fit.start_time_sd_s}}
+                                       : nlohmann::ordered_json(nullptr);
     const auto findings = analysis::check_findings(a.summary);
     const analysis::PlotResult plots = analysis::write_plots(a, e.records, o->out);
     if (!plots.warning.empty()) std::cerr << "dyadsim reproduce: " << plots.warning << '\n';

@@ -11,5 +11,7 @@ void add_task_command(CLI::App& app);
 void add_trial_command(CLI::App& app);
 void add_scenario_command(CLI::App& app);
 void add_reproduce_command(CLI::App& app);
+void add_robot_command(CLI::App& app);
+void add_render_command(CLI::App& app);
 
 }  // namespace dyadsim::apps

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   dyadsim::apps::add_trial_command(app);
   dyadsim::apps::add_scenario_command(app);
   dyadsim::apps::add_reproduce_command(app);
+  dyadsim::apps::add_robot_command(app);
+  dyadsim::apps::add_render_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

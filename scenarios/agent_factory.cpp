@@ -1,6 +1,7 @@
 #include "scenarios/agent_factory.h"
 
 #include "agents/human.h"
+#include "agents/robot.h"
 #include "agents/scripted.h"
 
 namespace dyadsim::scenarios {
@@ -16,7 +17,7 @@ AgentFactory make_agents(const Scenario& sc, AgentKind kind) {
   if (kind == AgentKind::kScripted) return scripted_agents();
   return [sc](const TrialSpec& spec, int handle, controllers::Role role) -> std::unique_ptr<agents::Agent> {
     if (role == controllers::Role::kRobot)
-      return std::make_unique<agents::ScriptedAgent>(agents::ScriptedParams{});
+      return std::make_unique<agents::Robot>(sc.robot, sim::Stream(spec.key(sim::StreamPurpose::kRobot, static_cast<std::uint32_t>(handle))));
     const agents::HumanContext ctx{.subject = handle,
                                    .told_alone = spec.condition == controllers::Condition::kAlone,
                                    .dt = sc.rig.control_dt,

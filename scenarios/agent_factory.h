@@ -10,8 +10,8 @@ namespace dyadsim::scenarios {
 
 enum class AgentKind { kModel, kScripted };
 
-// kModel: synthetic humans from scenario.humans, and the robot partner (the scripted
-// agent stands in for it until the robot lands). kScripted: scripted agents everywhere.
+// kModel: synthetic humans from scenario.humans and the robot partner from
+// scenario.robot. kScripted: scripted agents everywhere.
 AgentFactory make_agents(const Scenario& scenario, AgentKind kind = AgentKind::kModel);
 
 // The traits of subject `subject` (0 or 1) of a dyad: the same in every trial.

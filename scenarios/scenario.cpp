@@ -9,6 +9,8 @@
 #include <concepts>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -35,6 +37,16 @@ const std::string& trait_key(int i, std::string_view suffix) {
     return k;
   }();
   return keys[i][suffix == ".mean" ? 0 : 1];
+}
+
+// "robot.<name>", kept for the program's life (names are string literals of robot.h).
+const std::string& robot_key(const char* name) {
+  static std::map<const char*, std::string> keys;
+  static std::mutex m;
+  std::lock_guard lock(m);
+  auto [it, inserted] = keys.try_emplace(name);
+  if (inserted) it->second = "robot." + std::string(name);
+  return it->second;
 }
 
 template <class S, class V>
@@ -96,6 +108,7 @@ void visit_fields(S& s, V&& v) {
     v(trait_key(i, ".mean"), s.humans.traits[i].mean);
     v(trait_key(i, ".sd"), s.humans.traits[i].sd);
   }
+  agents::visit_robot_params(s.robot, [&](const char* name, auto& field, const char*) { v(robot_key(name), field); });
 }
 
 // Key paths and the groups (maps) above them, derived from visit_fields.
@@ -395,6 +408,7 @@ void Scenario::validate() const {
   protocol.validate();
   analysis.validate();
   humans.validate();
+  robot.validate();
   // The velocity estimator checks its cutoff against the loop's Nyquist frequency only when
   // a ClosedLoop is built (the same rule, so a run can never fail on it later).
   const double nyquist_hz = 0.5 / rig.control_dt;

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "agents/population.h"
+#include "agents/robot.h"
 #include "controllers/closed_loop.h"
 #include "scenarios/task.h"
 #include "sim/params.h"
@@ -74,6 +75,7 @@ struct Scenario {
   ProtocolParams protocol;              // YAML: protocol.*
   AnalysisParams analysis;              // YAML: analysis.*
   agents::PopulationParams humans;      // YAML: humans.<trait>.mean / .sd
+  agents::RobotParams robot;            // YAML: robot.* (names carry their units)
 
   // Validates every part, then what no part can check alone: the velocity filter's cutoff
   // against the Nyquist frequency of the control loop. Throws std::invalid_argument naming

@@ -17,8 +17,10 @@ add_executable(dyadsim_tests
   stats_test.cpp
   analysis_test.cpp
   human_test.cpp
+  robot_test.cpp
+  render_test.cpp
 )
 target_include_directories(dyadsim_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dyadsim_tests PRIVATE DYADSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(dyadsim_tests PRIVATE dyadsim_analysis GTest::gtest_main GTest::gmock)
+target_link_libraries(dyadsim_tests PRIVATE dyadsim_analysis dyadsim_render GTest::gtest_main GTest::gmock)
 gtest_discover_tests(dyadsim_tests DISCOVERY_TIMEOUT 60)

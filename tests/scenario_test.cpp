@@ -24,7 +24,7 @@ namespace {
 using testing::HasSubstr;
 
 // Constants, in one place.
-constexpr std::size_t kKeyCount = 48 + 2 * agents::kTraitCount;    // fields of a Scenario, counted by hand from the headers
+constexpr std::size_t kKeyCount = 48 + 2 * agents::kTraitCount + 13;    // fields of a Scenario, counted by hand from the headers
 constexpr int kSmokeChoices = 3;         // smoke.yaml: one fork of each decision type
 constexpr double kOdd = 0.1 + 0.2;       // 0.30000000000000004: needs all 17 digits
 const std::filesystem::path kScenarioDir = std::filesystem::path(DYADSIM_SOURCE_DIR) / "scenarios";
@@ -101,6 +101,9 @@ Scenario odd_scenario() {
   s.protocol = {.dyads = 13, .trials_per_condition = 3, .order_a_probability = 1.0 / 3.0,
                 .robot_alone_trials = 0};
   for (int i = 0; i < agents::kTraitCount; ++i) s.humans.traits[i].sd *= 1.0 / 3.0;
+  s.robot.force_threshold_N = 0.1 + 0.2;
+  s.robot.hold_time_s = 0.19;
+  s.robot.force_opposing_only = false;
   s.analysis = {.window = 1.9, .initiative_fraction = 0.25, .completion_fraction = 0.8,
                 .predictor_time = 0.85, .grid_step = 0.025, .include_training = true};
   return s;
@@ -165,6 +168,19 @@ void expect_same(const Scenario& a, const Scenario& b) {
     DYADSIM_EXPECT_FIELD(humans.traits[i].mean);
     DYADSIM_EXPECT_FIELD(humans.traits[i].sd);
   }
+  DYADSIM_EXPECT_FIELD(robot.force_threshold_N);
+  DYADSIM_EXPECT_FIELD(robot.hold_time_s);
+  DYADSIM_EXPECT_FIELD(robot.initiative_fraction);
+  DYADSIM_EXPECT_FIELD(robot.choice_lead_s);
+  DYADSIM_EXPECT_FIELD(robot.start_time_mean_s);
+  DYADSIM_EXPECT_FIELD(robot.start_time_sd_s);
+  DYADSIM_EXPECT_FIELD(robot.one_extra_delay_s);
+  DYADSIM_EXPECT_FIELD(robot.movement_time_s);
+  DYADSIM_EXPECT_FIELD(robot.body_stiffness_N_m);
+  DYADSIM_EXPECT_FIELD(robot.choice_stiffness_N_m);
+  DYADSIM_EXPECT_FIELD(robot.damping_N_s_m);
+  DYADSIM_EXPECT_FIELD(robot.lead_s);
+  DYADSIM_EXPECT_INT(robot.force_opposing_only);
 #undef DYADSIM_EXPECT_FIELD
 #undef DYADSIM_EXPECT_INT
 }

@@ -1,0 +1,148 @@
+// The robot partner: the paper's statistical state machine (Roche & Saint-Bauzel,
+// "Statistical state machine model"; DESIGN.md "The robot partner"; docs/robot.md).
+//
+// It perceives exactly what the paper allows, and by construction nothing else: the Robot
+// is built from its parameters and its own random stream, and each tick it sees one
+// Observation — its screen (the target trajectory and its own highlight), its simulated
+// handle, the cursor, and the force through its handle. The partner's handle is never an
+// input; the robot could only infer it from cursor and own handle.
+//
+//  - BODY: it follows the path (previewed lead_s ahead) through an impedance of lowered
+//    stiffness, not to feel "too perfect to be human".
+//  - CHOICE starts when a fork is choice_lead_s ahead (the 1 s straight before it). The
+//    robot draws its movement start, N(start_time_mean_s, start_time_sd_s) clamped at 0,
+//    from the CHOICE start; its side is its highlight, or (ONE, uninformed) a fair coin
+//    with one_extra_delay_s added to the start. It waits, holding the path.
+//  - Human initiative: if, before its start, the cursor leaves its CHOICE-start position by
+//    more than initiative_fraction of the distance to the branch it heads for, the robot
+//    becomes a follower. Same side: its plan is unchanged (it still starts at its drawn
+//    time). Other side: it plans at once a minimum-jerk movement to the human's side.
+//  - Otherwise at its start time it becomes the leader and starts its minimum-jerk movement
+//    (movement_time_s) from where its handle is to its branch.
+//  - Leader or follower: when the force condition holds for hold_time_s without a break
+//    it takes the other side (re-planned from where its handle is, at once) and is a
+//    follower; the timer restarts after each switch. The force condition is
+//    |F| > force_threshold_N, or, with force_opposing_only (default), F pushing toward
+//    its own target by more than the threshold, i.e. the partner holding it back (see
+//    docs/robot.md for why).
+//  - After the fork (the path under the cursor no longer forked), back to BODY. While the
+//    branches merge it scales its movement down with the branch gap it sees ahead, so it
+//    rejoins the centre line without a jump.
+// Every transition goes through the table of agents/robot_machine.h.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "agents/agent.h"
+#include "agents/robot_machine.h"
+#include "controllers/impedance.h"
+#include "controllers/min_jerk.h"
+#include "sim/random.h"
+
+namespace dyadsim::agents {
+
+// Scenario section `robot`; names are addressed by sweep scripts (robot.force_threshold_N...).
+struct RobotParams {
+  double force_threshold_N = 0.7;     // N, > 0: F_threshold (paper)
+  double hold_time_s = 0.2;           // s, ≥ 0: ΔT_th, the force condition held without a break (paper)
+  double initiative_fraction = 0.3;   // (0, 1]: human initiative = cursor moved by this fraction
+                                      // of the distance from its CHOICE-start position to the branch (paper: 30 %)
+  double choice_lead_s = 1.0;         // s, > 0: the CHOICE starts this long before the fork (paper: 1 s
+                                      // straight); with the fork transition it must fit the screen preview
+  // Movement start from the CHOICE start ~ N(mean, sd), clamped at 0 (paper: fitted to the
+  // human data). Placeholders (a plausible human start) until fitted from simulated HFOP leaders.
+  double start_time_mean_s = 0.75;    // s, ≥ 0, placeholder
+  double start_time_sd_s = 0.15;      // s, ≥ 0, placeholder
+  double one_extra_delay_s = 0.3;     // s, ≥ 0: later start when uninformed (paper: "greater starting time"; value ours)
+  double movement_time_s = 0.6;       // s, > 0: min-jerk duration (ours: a human-like 0.5-0.7 s reach)
+  // Gains: the default rig stays clean over the whole ranges (measured, docs/robot.md);
+  // damping is the limit: ≥ 30 N·s/m diverges (≈ 2 m/dt on the 14 g handle).
+  double body_stiffness_N_m = 150.0;    // N/m, (0, 5000]: BODY tracking, lowered (paper: "not too perfect"; value ours)
+  double choice_stiffness_N_m = 400.0;  // N/m, (0, 5000]: CHOICE tracking and movements (ours)
+  double damping_N_s_m = 3.0;           // N·s/m, [0, 15]: both phases (ours)
+  double lead_s = 0.1;                  // s, [0, 1]: aims at the path this far ahead (preview, ours)
+  // true: only a force pushing toward the robot's own target (the partner resisting) counts;
+  // false: |F| of either sign, the paper's wording taken literally.
+  bool force_opposing_only = true;
+
+  // Throws std::invalid_argument "robot.<field> = <value>: must be ...".
+  void validate() const;
+};
+
+// Every field in declaration order as v(name, field, note), name as under the scenario's
+// `robot` section, note "range; source": for the scenario schema, --set and `dyadsim robot`.
+template <class P, class V>
+void visit_robot_params(P& p, V&& v) {
+  v("force_threshold_N", p.force_threshold_N, "> 0; paper");
+  v("hold_time_s", p.hold_time_s, ">= 0; paper");
+  v("initiative_fraction", p.initiative_fraction, "(0, 1]; paper");
+  v("choice_lead_s", p.choice_lead_s, "> 0; paper (1 s straight before the fork)");
+  v("start_time_mean_s", p.start_time_mean_s, ">= 0; placeholder until fitted to human data");
+  v("start_time_sd_s", p.start_time_sd_s, ">= 0; placeholder until fitted to human data");
+  v("one_extra_delay_s", p.one_extra_delay_s, ">= 0; ours (paper: a later start)");
+  v("movement_time_s", p.movement_time_s, "> 0; ours");
+  v("body_stiffness_N_m", p.body_stiffness_N_m, "(0, 5000]; ours (paper: lowered in BODY)");
+  v("choice_stiffness_N_m", p.choice_stiffness_N_m, "(0, 5000]; ours");
+  v("damping_N_s_m", p.damping_N_s_m, "[0, 15]; ours");
+  v("lead_s", p.lead_s, "[0, 1]; ours");
+  v("force_opposing_only", p.force_opposing_only, "bool; ours (false = the paper's |F| literally)");
+}
+
+class Robot : public Agent {
+ public:
+  // Validates p. `rng` is the robot's own stream (e.g. StreamPurpose::kRobot, its handle).
+  Robot(const RobotParams& p, sim::Stream rng);
+
+  double act(const Observation& obs) override;
+  std::string_view mode() const override { return to_string(state_); }
+  std::string_view transition_cause() const override;
+
+  // What the robot intends (for tests, logs and plots; none of it is perceived).
+  RobotState state() const { return state_; }
+  const RobotParams& params() const { return p_; }
+  Side target_side() const { return state_ == RobotState::kBody ? Side::kNone : choice_->side; }
+  bool informed() const { return choice_ && choice_->informed; }  // had a highlight at the last fork
+  // Absolute times (s) of the current or last CHOICE: its start, the fork, and the robot's
+  // own drawn movement start.
+  double choice_start() const { return choice_ ? choice_->start : 0.0; }
+  double fork_time() const { return choice_ ? choice_->fork : 0.0; }
+  double start_time() const { return choice_ ? choice_->move_time : 0.0; }
+  // Its current movement, once started (reset at each CHOICE).
+  std::optional<controllers::MinJerk> trajectory() const {
+    return choice_ ? choice_->traj : std::nullopt;
+  }
+  double desired_position() const { return desired_; }  // m, last tick's impedance set point
+
+ private:
+  struct Choice {
+    double start = 0.0;      // s, CHOICE start = fork − choice_lead_s
+    double fork = 0.0;       // s, row time of the fork
+    double move_time = 0.0;  // s, the robot's own movement start
+    double cursor0 = 0.0;    // m, cursor at the CHOICE start
+    double left = 0.0;       // m, branch positions read off the screen
+    double right = 0.0;
+    Side side = Side::kNone; // current target
+    bool informed = false;
+    bool hold_seen = false;  // the branches ahead have reached their full gap
+    std::optional<controllers::MinJerk> traj;
+    std::optional<double> force_since;  // s, the force condition true since
+  };
+
+  void go(RobotCause cause);
+  void begin_choice(const Observation& obs);
+  void update_choice(const Observation& obs);
+  void plan(double from, Side side, double t0);
+  double branch(Side side) const { return side == Side::kLeft ? choice_->left : choice_->right; }
+  bool force_condition(double force) const;
+  double desired_at(const Screen& screen, double t) const;
+
+  RobotParams p_;
+  sim::Stream rng_;
+  RobotState state_ = RobotState::kBody;
+  std::optional<RobotCause> cause_;
+  std::optional<Choice> choice_;
+  double desired_ = 0.0;
+};
+
+}  // namespace dyadsim::agents

@@ -1,0 +1,175 @@
+#include "analysis/calibrate.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+#include "analysis/experiment.h"
+#include "scenarios/agent_factory.h"
+
+namespace dyadsim::analysis {
+
+namespace {
+
+[[noreturn]] void bad(const std::filesystem::path& f, const std::string& what) {
+  throw std::invalid_argument(f.string() + ": " + what);
+}
+
+void only_keys(const YAML::Node& n, const std::filesystem::path& f, const std::string& where,
+               std::initializer_list<const char*> allowed) {
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || k == a;
+    if (!ok) bad(f, "unknown key '" + where + k + "'");
+  }
+}
+
+double number(const YAML::Node& n, const std::filesystem::path& f, const std::string& key) {
+  try {
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+    bad(f, key + ": expected a number");
+  }
+}
+
+std::string format(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+double read(const nlohmann::ordered_json& summary, const std::string& pointer) {
+  const nlohmann::ordered_json::json_pointer p(pointer);
+  if (!summary.contains(p)) return NAN;
+  const auto& v = summary.at(p);
+  return v.is_number() ? v.get<double>() : NAN;
+}
+
+}  // namespace
+
+CalibrationSpec load_calibration_spec(const std::filesystem::path& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    bad(file, std::string("cannot read: ") + e.what());
+  }
+  if (!root.IsMap()) bad(file, "expected a map with targets and parameters");
+  only_keys(root, file, "", {"targets", "parameters", "conditions", "evaluations"});
+  CalibrationSpec s;
+  for (const auto& t : root["targets"]) {
+    only_keys(t, file, "targets[].", {"summary", "value", "scale", "weight"});
+    CalibrationTarget c;
+    c.summary = t["summary"].as<std::string>();
+    c.value = number(t["value"], file, "targets[].value");
+    if (t["scale"]) c.scale = number(t["scale"], file, "targets[].scale");
+    if (t["weight"]) c.weight = number(t["weight"], file, "targets[].weight");
+    if (!(c.scale > 0)) bad(file, "targets[" + c.summary + "].scale = " + format(c.scale) + ": must be > 0");
+    if (!(c.weight >= 0)) bad(file, "targets[" + c.summary + "].weight = " + format(c.weight) + ": must be >= 0");
+    s.targets.push_back(c);
+  }
+  const std::vector<std::string> keys = scenarios::scenario_keys();
+  for (const auto& p : root["parameters"]) {
+    only_keys(p, file, "parameters[].", {"key", "step"});
+    CalibrationParameter c{p["key"].as<std::string>(), number(p["step"], file, "parameters[].step")};
+    if (std::find(keys.begin(), keys.end(), c.key) == keys.end()) bad(file, "parameters: unknown scenario key '" + c.key + "'");
+    if (!(c.step > 0)) bad(file, "parameters[" + c.key + "].step = " + format(c.step) + ": must be > 0");
+    s.parameters.push_back(c);
+  }
+  if (root["conditions"]) {
+    s.conditions.clear();
+    for (const auto& c : root["conditions"]) {
+      const auto cond = controllers::condition_from_string(c.as<std::string>());
+      if (!cond) bad(file, "conditions: unknown condition '" + c.as<std::string>() + "'");
+      s.conditions.push_back(*cond);
+    }
+  }
+  if (root["evaluations"]) s.evaluations = root["evaluations"].as<int>();
+  if (s.targets.empty() || s.parameters.empty()) bad(file, "needs at least one target and one parameter");
+  if (s.evaluations < 1) bad(file, "evaluations = " + std::to_string(s.evaluations) + ": must be >= 1");
+  return s;
+}
+
+CalibrationResult calibrate(const scenarios::Scenario& start, const CalibrationSpec& spec, int jobs,
+                            const std::function<void(const CalibrationStep&)>& progress) {
+  const size_t n = spec.parameters.size();
+  // The parameters' current values, read back through the scenario's own text form.
+  std::vector<double> x(n), step(n);
+  const auto resolved = YAML::Load(scenarios::to_yaml(start));
+  for (size_t i = 0; i < n; ++i) {
+    YAML::Node node = YAML::Clone(resolved);
+    const std::string& key = spec.parameters[i].key;
+    for (size_t a = 0, b = 0; b != std::string::npos; a = b + 1) {
+      b = key.find('.', a);
+      node = node[key.substr(a, b - a)];
+    }
+    x[i] = node.as<double>();
+    step[i] = spec.parameters[i].step;
+  }
+
+  CalibrationResult result;
+  auto evaluate = [&](const std::vector<double>& v, bool& valid) {
+    CalibrationStep st;
+    st.evaluation = static_cast<int>(result.steps.size());
+    st.values = v;
+    scenarios::Scenario s = start;
+    for (size_t i = 0; i < n; ++i) scenarios::apply_override(s, spec.parameters[i].key + "=" + format(v[i]));
+    try {
+      s.validate();
+      valid = true;
+    } catch (const std::invalid_argument&) {
+      valid = false;  // outside a parameter's range: not a candidate
+      st.loss = INFINITY;
+      return std::pair{st, s};
+    }
+    Experiment e = run_experiment(s, scenarios::make_agents(s), jobs, 0, spec.conditions);
+    const Analysis a = analyse(e.records, s);
+    for (const CalibrationTarget& t : spec.targets) {
+      const double sim = read(a.summary, t.summary);
+      st.simulated.push_back(sim);
+      const double d = std::isfinite(sim) ? (sim - t.value) / t.scale : 10.0;  // undefined: a large penalty
+      st.loss += t.weight * d * d;
+    }
+    if (!e.diverged.empty()) st.loss = INFINITY;
+    return std::pair{st, s};
+  };
+
+  bool valid = false;
+  auto [first, first_s] = evaluate(x, valid);
+  first.accepted = true;
+  result.best = first_s;
+  result.best_loss = first.loss;
+  result.steps.push_back(first);
+  if (progress) progress(first);
+
+  // Coordinate descent: try each parameter up and down by its step; keep improvements;
+  // after a pass without one, halve every step.
+  while (static_cast<int>(result.steps.size()) < spec.evaluations) {
+    bool improved = false;
+    for (size_t i = 0; i < n && static_cast<int>(result.steps.size()) < spec.evaluations; ++i)
+      for (double dir : {+1.0, -1.0}) {
+        if (static_cast<int>(result.steps.size()) >= spec.evaluations) break;
+        std::vector<double> y = x;
+        y[i] += dir * step[i];
+        auto [st, s] = evaluate(y, valid);
+        st.accepted = valid && st.loss < result.best_loss;
+        if (st.accepted) {
+          x = y;
+          result.best = s;
+          result.best_loss = st.loss;
+          improved = true;
+        }
+        result.steps.push_back(st);
+        if (progress) progress(result.steps.back());
+        if (st.accepted) break;  // keep going in this direction next pass
+      }
+    if (!improved)
+      for (double& s : step) s *= 0.5;
+  }
+  return result;
+}
+
+}  // namespace dyadsim::analysis

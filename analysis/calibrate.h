@@ -1,0 +1,60 @@
+// Calibration of the synthetic population against the paper's findings: a procedure,
+// not hand tuning. A targets file names summary figures (JSON pointers into
+// summary.json) with the paper's values and tolerances, and the scenario keys to tune with
+// their initial steps. Coordinate descent with step halving minimises
+//   loss = Σ weight · ((simulated − target) / scale)²
+// over seeded runs of the protocol's HFOP and ALONE trials (or those the file names).
+// Everything is deterministic: the same files give the same path and result.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "controllers/condition.h"
+#include "scenarios/scenario.h"
+
+namespace dyadsim::analysis {
+
+struct CalibrationTarget {
+  std::string summary;  // JSON pointer into summary.json, e.g. "/predictors/1C/accuracy"
+  double value = 0.0;   // the paper's value
+  double scale = 1.0;   // > 0: a deviation of one scale costs 1
+  double weight = 1.0;  // >= 0
+};
+
+struct CalibrationParameter {
+  std::string key;    // a scenario key, e.g. "humans.start_mean.mean"
+  double step = 0.0;  // > 0: the first step of the search
+};
+
+struct CalibrationSpec {
+  std::vector<CalibrationTarget> targets;
+  std::vector<CalibrationParameter> parameters;
+  std::vector<controllers::Condition> conditions = {controllers::Condition::kHfop, controllers::Condition::kAlone};
+  int evaluations = 40;  // >= 1: the budget
+};
+
+// Reads a targets file (strict: unknown keys are errors naming the key).
+CalibrationSpec load_calibration_spec(const std::filesystem::path& file);
+
+struct CalibrationStep {
+  int evaluation = 0;
+  std::vector<double> values;      // the parameters, in spec order
+  double loss = 0.0;
+  std::vector<double> simulated;   // each target's simulated value (NaN if undefined)
+  bool accepted = false;
+};
+
+struct CalibrationResult {
+  scenarios::Scenario best;
+  double best_loss = 0.0;
+  std::vector<CalibrationStep> steps;
+};
+
+// `progress` is called after each evaluation.
+CalibrationResult calibrate(const scenarios::Scenario& start, const CalibrationSpec& spec, int jobs,
+                            const std::function<void(const CalibrationStep&)>& progress = {});
+
+}  // namespace dyadsim::analysis
