@@ -113,11 +113,21 @@ double Human::act(const Observation& obs) {
       break;
   }
 
-  // The seen tracking error (the path under the cursor, as seen a visual delay ago).
-  const PathSample under = screen.path(t - traits_.visual_delay);
-  const int side = side_ != 0 ? side_ : 1;
-  const double error = (under.forked ? branch(under, side) : under.centre) - cursor;
-  correction_ += dt * (traits_.feedback_gain * error - kCorrectionLeak * correction_);
+  // The seen tracking error (the path under the cursor, as seen a visual delay ago). During
+  // a reach the subject aims at its branch, not at the path it is leaving: no correction.
+  const bool reaching = reach_ && !reach_->done(t);
+  if (!reaching) {
+    const PathSample under = screen.path(t - traits_.visual_delay);
+    const bool committed = state_ == State::kLeading || state_ == State::kFollowing || state_ == State::kDone;
+    // Committed, it aims at its branch: where the branch will be while it opens (the first
+    // second after the fork), the branch itself afterwards (hold and merge).
+    const double seen_at = t - traits_.visual_delay;
+    double target = under.centre;
+    if (under.forked)
+      target = !committed ? 0.5 * (under.left + under.right)
+                          : (seen_at < fork_ + 1.0 ? side_ * ctx_.x_max : branch(under, side_));
+    correction_ += dt * (traits_.feedback_gain * (target - cursor) - kCorrectionLeak * correction_);
+  }
 
   // Equilibrium-point control: the intent (the neural command) passes through muscle
   // activation; the hand's impedance acts on it mechanically, without that lag (a lagged

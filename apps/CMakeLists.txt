@@ -7,6 +7,7 @@ add_executable(dyadsim
   cmd_reproduce.cpp
   cmd_robot.cpp
   cmd_render.cpp
+  cmd_calibrate.cpp
   scenario_options.cpp
 )
 target_include_directories(dyadsim PRIVATE ${PROJECT_SOURCE_DIR})

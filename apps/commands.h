@@ -13,5 +13,6 @@ void add_scenario_command(CLI::App& app);
 void add_reproduce_command(CLI::App& app);
 void add_robot_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_calibrate_command(CLI::App& app);
 
 }  // namespace dyadsim::apps

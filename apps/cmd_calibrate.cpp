@@ -1,0 +1,64 @@
+// dyadsim calibrate: search the human population's parameters against a targets file.
+#include <charconv>
+#include <iostream>
+#include <thread>
+
+#include "analysis/calibrate.h"
+#include "apps/atomic_file.h"
+#include "apps/commands.h"
+#include "apps/scenario_options.h"
+
+namespace dyadsim::apps {
+
+void add_calibrate_command(CLI::App& app) {
+  struct Options {
+    ScenarioOptions scenario;
+    std::filesystem::path targets = "scenarios/calibration/targets.yaml";
+    std::optional<int> evaluations;
+    int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    std::filesystem::path out = "out/calibrate";
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate",
+      "Search the scenario keys named in a targets file (coordinate descent, step halving) so that\n"
+      "the protocol's HFOP and ALONE trials match the paper's figures. Writes DIR/calibration.csv\n"
+      "(every evaluation) and DIR/calibrated.yaml (the best scenario, fully resolved).");
+  o->scenario.add_to(*cmd);
+  cmd->add_option("--targets", o->targets, "Targets file")->capture_default_str();
+  cmd->add_option("--evaluations", o->evaluations, "Budget, overriding the targets file's");
+  cmd->add_option("--jobs,-j", o->jobs, "Trials run at once")->check(CLI::Range(1, 1024));
+  cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
+  cmd->callback([o] {
+    const scenarios::Scenario start = o->scenario.resolve();
+    analysis::CalibrationSpec spec = analysis::load_calibration_spec(o->targets);
+    if (o->evaluations) spec.evaluations = *o->evaluations;
+    std::filesystem::create_directories(o->out);
+    // The log is appended as the search goes, so an interrupted run keeps what it did.
+    const auto log_path = o->out / "calibration.csv";
+    std::ofstream log(log_path, std::ios::trunc);
+    log << "evaluation,accepted,loss";
+    for (const auto& p : spec.parameters) log << ',' << p.key;
+    for (const auto& t : spec.targets) log << ",sim:" << t.summary;
+    log << '\n';
+    auto num = [&](double v) {
+      char buf[32];
+      log.write(buf, std::to_chars(buf, buf + sizeof buf, v).ptr - buf);
+    };
+    const analysis::CalibrationResult r =
+        analysis::calibrate(start, spec, o->jobs, [&](const analysis::CalibrationStep& s) {
+          log << s.evaluation << ',' << (s.accepted ? 1 : 0) << ',';
+          num(s.loss);
+          for (double v : s.values) log << ',', num(v);
+          for (double v : s.simulated) log << ',', num(v);
+          log << '\n' << std::flush;
+          std::cerr << "dyadsim calibrate: evaluation " << s.evaluation + 1 << "/" << spec.evaluations
+                    << " loss " << s.loss << (s.accepted ? " (best)" : "") << '\n';
+        });
+    write_file_atomic(o->out / "calibrated.yaml", [&](std::ostream& os) { os << scenarios::to_yaml(r.best); });
+    std::cout << "dyadsim calibrate: best loss " << r.best_loss << " after " << r.steps.size()
+              << " evaluations; scenario written to " << (o->out / "calibrated.yaml").string() << '\n';
+  });
+}
+
+}  // namespace dyadsim::apps

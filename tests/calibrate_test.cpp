@@ -1,0 +1,66 @@
+#include "analysis/calibrate.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace dyadsim::analysis {
+namespace {
+
+std::filesystem::path write_temp(const std::string& name, const std::string& text) {
+  const auto p = std::filesystem::temp_directory_path() / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string load_error(const std::string& text) {
+  try {
+    load_calibration_spec(write_temp("dyadsim_cal_test.yaml", text));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(Calibration, ShippedTargetsLoad) {
+  const CalibrationSpec s = load_calibration_spec(DYADSIM_SOURCE_DIR "/scenarios/calibration/targets.yaml");
+  EXPECT_GE(s.targets.size(), 4u);
+  EXPECT_GE(s.parameters.size(), 3u);
+  EXPECT_EQ(s.conditions.size(), 2u);
+}
+
+TEST(Calibration, BadTargetsFilesAreRejectedByKey) {
+  const std::string ok_target = "targets: [{summary: /predictors/1C/accuracy, value: 0.94}]\n";
+  EXPECT_THAT(load_error(ok_target + "parameters: [{key: humans.start_mean.mean, step: 0.1}]\nextra: 1\n"),
+              testing::HasSubstr("unknown key 'extra'"));
+  EXPECT_THAT(load_error(ok_target + "parameters: [{key: humans.start_mean.maen, step: 0.1}]\n"),
+              testing::HasSubstr("unknown scenario key 'humans.start_mean.maen'"));
+  EXPECT_THAT(load_error(ok_target + "parameters: [{key: humans.start_mean.mean, step: -1}]\n"),
+              testing::HasSubstr("step = -1"));
+  EXPECT_THAT(load_error(ok_target + "parameters: [{key: humans.start_mean.mean, step: 0.1}]\nconditions: [HFP]\n"),
+              testing::HasSubstr("unknown condition 'HFP'"));
+  EXPECT_THAT(load_error("targets: []\nparameters: []\n"), testing::HasSubstr("at least one target"));
+}
+
+TEST(Calibration, SearchIsDeterministicAndNeverWorsensTheBest) {
+  scenarios::Scenario sc;
+  sc.protocol.dyads = 1;
+  sc.task.trial_duration = 25.0;
+  sc.task.choices_per_trial = 3;
+  CalibrationSpec spec;
+  spec.targets = {{"/predictors/1C/mean_time_s", 0.9, 0.05, 1.0}};
+  spec.parameters = {{"humans.start_mean.mean", 0.1}};
+  spec.evaluations = 3;
+  const CalibrationResult a = calibrate(sc, spec, 2), b = calibrate(sc, spec, 1);
+  ASSERT_EQ(a.steps.size(), 3u);
+  for (size_t i = 0; i < a.steps.size(); ++i) {
+    EXPECT_EQ(a.steps[i].loss, b.steps[i].loss) << i;
+    EXPECT_LE(a.best_loss, a.steps[i].loss);
+  }
+  EXPECT_EQ(scenarios::to_yaml(a.best), scenarios::to_yaml(b.best));
+}
+
+}  // namespace
+}  // namespace dyadsim::analysis
