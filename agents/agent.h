@@ -8,6 +8,7 @@
 // information: a Screen shows one subject's display only.
 #pragma once
 
+#include <cstdint>
 #include <string_view>
 
 namespace dyadsim::agents {
@@ -54,6 +55,9 @@ class Agent {
   // change as an event, with the cause of the last transition.
   virtual std::string_view mode() const { return {}; }
   virtual std::string_view transition_cause() const { return {}; }
+  // How many transitions so far: a transition that keeps the mode (a follower switching
+  // side) is logged too. Agents without one report only mode changes.
+  virtual std::uint64_t transitions() const { return 0; }
 };
 
 }  // namespace dyadsim::agents

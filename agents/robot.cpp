@@ -66,6 +66,7 @@ std::string_view Robot::transition_cause() const {
 void Robot::go(RobotCause cause) {
   state_ = robot_transition(state_, cause);
   cause_ = cause;
+  ++transitions_;
 }
 
 double Robot::act(const Observation& obs) {

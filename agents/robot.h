@@ -97,6 +97,7 @@ class Robot : public Agent {
   double act(const Observation& obs) override;
   std::string_view mode() const override { return to_string(state_); }
   std::string_view transition_cause() const override;
+  std::uint64_t transitions() const override { return transitions_; }
 
   // What the robot intends (for tests, logs and plots; none of it is perceived).
   RobotState state() const { return state_; }
@@ -141,6 +142,7 @@ class Robot : public Agent {
   sim::Stream rng_;
   RobotState state_ = RobotState::kBody;
   std::optional<RobotCause> cause_;
+  std::uint64_t transitions_ = 0;
   std::optional<Choice> choice_;
   double desired_ = 0.0;
 };

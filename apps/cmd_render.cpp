@@ -119,14 +119,7 @@ void add_render_command(CLI::App& app) {
     // unchanged (the run is the same tick by tick).
     const scenarios::TrialLog log = scenarios::run_trial(
         s, spec, scenarios::make_agents(s), {.keep_samples = true, .max_duration = o->to.value_or(-1.0)});
-    std::filesystem::create_directories(o->out);
-    write_resolved_scenario(s, o->out);
-    write_file_atomic(o->out / "trial.json", [&](std::ostream& os) { scenarios::write_trial_json(log, s, os); });
-    if (!log.ok()) {
-      std::cerr << "dyadsim render: the simulation diverged at t = " << log.diagnostics.time
-                << " s: " << log.diagnostics.what << " (see trial.json)\n";
-      throw CLI::RuntimeError(3);
-    }
+    write_trial_head(log, s, o->out, "render");
     write_file_atomic(o->out / "events.csv", [&](std::ostream& os) { scenarios::write_events_csv(log, os); });
 
     const render::TrialRenderer renderer(*log.task, log, request);

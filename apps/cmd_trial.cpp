@@ -36,15 +36,7 @@ void add_trial_command(CLI::App& app) {
         scenarios::run_trial(
         s, spec, scenarios::make_agents(s, o->scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel),
         {.keep_samples = o->samples});
-    std::filesystem::create_directories(o->out);
-    write_resolved_scenario(s, o->out);
-    write_file_atomic(o->out / "trial.json", [&](std::ostream& os) { scenarios::write_trial_json(log, s, os); });
-    if (!log.ok()) {
-      // A diverged run is reported, never written out as data.
-      std::cerr << "dyadsim trial: the simulation diverged at t = " << log.diagnostics.time
-                << " s: " << log.diagnostics.what << " (see trial.json)\n";
-      throw CLI::RuntimeError(3);
-    }
+    write_trial_head(log, s, o->out, "trial");
     write_file_atomic(o->out / "events.csv", [&](std::ostream& os) { scenarios::write_events_csv(log, os); });
     if (o->samples)
       write_file_atomic(o->out / "samples.csv", [&](std::ostream& os) { scenarios::write_samples_csv(log, os); });

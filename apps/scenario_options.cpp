@@ -1,6 +1,9 @@
 #include "apps/scenario_options.h"
 
+#include <iostream>
+
 #include "apps/atomic_file.h"
+#include "scenarios/trial_io.h"
 
 namespace dyadsim::apps {
 
@@ -18,6 +21,18 @@ scenarios::Scenario ScenarioOptions::resolve() const {
 
 void write_resolved_scenario(const scenarios::Scenario& s, const std::filesystem::path& dir) {
   write_file_atomic(dir / "scenario.resolved.yaml", [&](std::ostream& os) { os << scenarios::to_yaml(s); });
+}
+
+void write_trial_head(const scenarios::TrialLog& log, const scenarios::Scenario& s, const std::filesystem::path& dir,
+                      std::string_view command) {
+  std::filesystem::create_directories(dir);
+  write_resolved_scenario(s, dir);
+  write_file_atomic(dir / "trial.json", [&](std::ostream& os) { scenarios::write_trial_json(log, s, os); });
+  if (!log.ok()) {
+    std::cerr << "dyadsim " << command << ": the simulation diverged at t = " << log.diagnostics.time
+              << " s: " << log.diagnostics.what << " (see trial.json)\n";
+    throw CLI::RuntimeError(3);
+  }
 }
 
 }  // namespace dyadsim::apps

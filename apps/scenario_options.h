@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "scenarios/scenario.h"
+#include "scenarios/trial.h"
 
 namespace dyadsim::apps {
 
@@ -25,5 +26,11 @@ struct ScenarioOptions {
 
 // Writes DIR/scenario.resolved.yaml: every value, defaults included.
 void write_resolved_scenario(const scenarios::Scenario& s, const std::filesystem::path& dir);
+
+// The head of every trial-running command's output: DIR/scenario.resolved.yaml and
+// DIR/trial.json. A diverged run stops here with exit code 3: reported, never written out
+// as data.
+void write_trial_head(const scenarios::TrialLog& log, const scenarios::Scenario& s, const std::filesystem::path& dir,
+                      std::string_view command);
 
 }  // namespace dyadsim::apps

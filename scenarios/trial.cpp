@@ -41,10 +41,12 @@ TrialLog run_trial(const Scenario& sc, const TrialSpec& spec, const AgentFactory
   std::vector<TaskScreen> screens;
   std::vector<std::unique_ptr<agents::Agent>> agents;
   std::vector<std::string> modes;
+  std::vector<std::uint64_t> transitions;
   for (int h = 0; h < handles; ++h) {
     screens.emplace_back(task, info_slot(spec.condition, h));
     agents.push_back(make_agent(spec, h, log.topology.roles[h]));
     modes.emplace_back(agents.back()->mode());
+    transitions.push_back(agents.back()->transitions());
   }
 
   const double dt = sc.rig.control_dt;
@@ -68,7 +70,8 @@ TrialLog run_trial(const Scenario& sc, const TrialSpec& spec, const AgentFactory
                                     .screen = &screens[h]};
       force[h] = agents[h]->act(obs);
       const std::string_view mode = agents[h]->mode();
-      if (mode != modes[h]) {
+      if (mode != modes[h] || agents[h]->transitions() != transitions[h]) {
+        transitions[h] = agents[h]->transitions();
         std::string detail = modes[h] + "->" + std::string(mode);
         if (const std::string_view cause = agents[h]->transition_cause(); !cause.empty())
           detail.append(" (").append(cause).append(")");
