@@ -30,6 +30,7 @@
 namespace dyadsim::agents {
 
 // One subject's traits, SI units. Ranges are enforced by the population (population.h).
+// "(calibrated)" marks the values `dyadsim calibrate` found (scenarios/calibration/).
 struct HumanTraits {
   double visual_delay = 0.11;    // s, [0.05, 0.25]: 80-150 ms in the literature
   double haptic_delay = 0.05;    // s, [0.02, 0.12]: ≈ 50 ms
@@ -43,11 +44,11 @@ struct HumanTraits {
                                  // correlation), which the visual feedback corrects
   double lead = 0.15;            // s, [0, 0.5]: how far ahead on the path the hand aims
   double feedback_gain = 2.0;    // 1/s, [0, 10]: correction of the seen tracking error
-  double start_mean = 0.72;      // s, [0.2, 1.5]: initiative start, from the CHOICE start
+  double start_mean = 0.64;      // s, [0.2, 1.5]: initiative start, from the CHOICE start (calibrated)
   double start_sd = 0.12;        // s, [0.01, 0.5]
   double movement_time = 0.65;   // s, [0.2, 1.5]: minimum-jerk reach to a branch
-  double detect_fraction = 0.3;  // [0.05, 0.9]: partner initiative seen as cursor travel / X_MAX
-  double detect_force = 0.25;    // N, [0.05, 3]: partner initiative felt: change of the handle force
+  double detect_fraction = 0.2;  // [0.05, 0.9]: partner initiative seen as cursor travel / X_MAX (calibrated)
+  double detect_force = 0.35;    // N, [0.05, 3]: partner initiative felt: change of the handle force (calibrated)
   double uninformed_wait = 0.35; // s, [0, 1.5]: extra wait for the partner without information
   double yield_force = 1.0;      // N, [0.1, 5]: conflict: effort that makes it give way...
   double yield_time = 0.3;       // s, [0.02, 1]: ...when sustained this long

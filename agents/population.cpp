@@ -7,39 +7,37 @@
 
 namespace dyadsim::agents {
 
+// Default SDs: 15 % of the pre-calibration means (written so, to stay bit-identical to
+// the population the calibration searched with).
 const std::array<TraitInfo, kTraitCount>& trait_table() {
   static const std::array<TraitInfo, kTraitCount> t = {{
-      {"visual_delay", &HumanTraits::visual_delay, 0.05, 0.25},
-      {"haptic_delay", &HumanTraits::haptic_delay, 0.02, 0.12},
-      {"stiffness", &HumanTraits::stiffness, 50.0, 1000.0},
-      {"damping", &HumanTraits::damping, 0.5, 10.0},
-      {"force_limit", &HumanTraits::force_limit, 0.3, 5.0},
-      {"activation_tau", &HumanTraits::activation_tau, 0.01, 0.1},
-      {"noise_fraction", &HumanTraits::noise_fraction, 0.0, 0.5},
-      {"noise_floor", &HumanTraits::noise_floor, 0.0, 0.2},
-      {"intent_noise", &HumanTraits::intent_noise, 0.0, 0.01},
-      {"lead", &HumanTraits::lead, 0.0, 0.5},
-      {"feedback_gain", &HumanTraits::feedback_gain, 0.0, 10.0},
-      {"start_mean", &HumanTraits::start_mean, 0.2, 1.5},
-      {"start_sd", &HumanTraits::start_sd, 0.01, 0.5},
-      {"movement_time", &HumanTraits::movement_time, 0.2, 1.5},
-      {"detect_fraction", &HumanTraits::detect_fraction, 0.05, 0.9},
-      {"detect_force", &HumanTraits::detect_force, 0.05, 3.0},
-      {"uninformed_wait", &HumanTraits::uninformed_wait, 0.0, 1.5},
-      {"yield_force", &HumanTraits::yield_force, 0.1, 5.0},
-      {"yield_time", &HumanTraits::yield_time, 0.02, 1.0},
+      {"visual_delay", &HumanTraits::visual_delay, 0.05, 0.25, 0.15 * 0.11},
+      {"haptic_delay", &HumanTraits::haptic_delay, 0.02, 0.12, 0.15 * 0.05},
+      {"stiffness", &HumanTraits::stiffness, 50.0, 1000.0, 0.15 * 250.0},
+      {"damping", &HumanTraits::damping, 0.5, 10.0, 0.15 * 4.0},
+      {"force_limit", &HumanTraits::force_limit, 0.3, 5.0, 0.15 * 1.5},
+      {"activation_tau", &HumanTraits::activation_tau, 0.01, 0.1, 0.15 * 0.04},
+      {"noise_fraction", &HumanTraits::noise_fraction, 0.0, 0.5, 0.15 * 0.05},
+      {"noise_floor", &HumanTraits::noise_floor, 0.0, 0.2, 0.15 * 0.02},
+      {"intent_noise", &HumanTraits::intent_noise, 0.0, 0.01, 0.15 * 0.0015},
+      {"lead", &HumanTraits::lead, 0.0, 0.5, 0.15 * 0.15},
+      {"feedback_gain", &HumanTraits::feedback_gain, 0.0, 10.0, 0.15 * 2.0},
+      {"start_mean", &HumanTraits::start_mean, 0.2, 1.5, 0.15 * 0.72},
+      {"start_sd", &HumanTraits::start_sd, 0.01, 0.5, 0.15 * 0.12},
+      {"movement_time", &HumanTraits::movement_time, 0.2, 1.5, 0.15 * 0.65},
+      {"detect_fraction", &HumanTraits::detect_fraction, 0.05, 0.9, 0.15 * 0.3},
+      {"detect_force", &HumanTraits::detect_force, 0.05, 3.0, 0.15 * 0.25},
+      {"uninformed_wait", &HumanTraits::uninformed_wait, 0.0, 1.5, 0.15 * 0.35},
+      {"yield_force", &HumanTraits::yield_force, 0.1, 5.0, 0.15 * 1.0},
+      {"yield_time", &HumanTraits::yield_time, 0.02, 1.0, 0.15 * 0.3},
   }};
   return t;
 }
 
 std::array<TraitDistribution, kTraitCount> PopulationParams::default_traits() {
-  // Between-subject SD: about 15 % of the mean for timing and impedance traits.
   const HumanTraits mean;
   std::array<TraitDistribution, kTraitCount> d{};
-  for (int i = 0; i < kTraitCount; ++i) {
-    const double m = mean.*(trait_table()[i].field);
-    d[i] = {m, 0.15 * m};
-  }
+  for (int i = 0; i < kTraitCount; ++i) d[i] = {mean.*(trait_table()[i].field), trait_table()[i].default_sd};
   return d;
 }
 

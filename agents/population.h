@@ -23,13 +23,15 @@ struct TraitInfo {
   std::string_view name;
   double HumanTraits::*field;
   double min, max;  // the trait's plausible range (units of the field)
+  double default_sd;  // between-subject SD of the default population (units of the field)
 };
 inline constexpr int kTraitCount = 19;
 const std::array<TraitInfo, kTraitCount>& trait_table();
 
 struct PopulationParams {
-  // Defaults: HumanTraits' defaults as means (the calibrated values), SDs from
-  // between-subject spreads of that order in the motor-control literature.
+  // Defaults: HumanTraits' defaults as means (`dyadsim calibrate`'s output for the
+  // searched traits), and TraitInfo::default_sd: about 15 % of the pre-calibration means,
+  // a between-subject spread of the order seen in the motor-control literature.
   std::array<TraitDistribution, kTraitCount> traits = default_traits();
   TraitDistribution& operator[](std::string_view name);
   const TraitDistribution& operator[](std::string_view name) const;

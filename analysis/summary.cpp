@@ -157,8 +157,10 @@ Analysis analyse(std::vector<ChoiceRecord>& records, const scenarios::Scenario& 
         lead.push_back(r->start_time[r->leader]);
         follow.push_back(r->start_time[1 - r->leader]);
       }
+    // Leader and follower of the same choice are a pair: a paired Student's t-test (the
+    // two-sample Welch test is reported beside it).
     const Summary l = summarize(lead), f = summarize(follow);
-    const TTest t = student_t_test(lead, follow);
+    const TTest t = paired_t_test(lead, follow);
     starts[std::string(controllers::to_string(c))] = {{"leader_mean_s", number(l.mean)}, {"follower_mean_s", number(f.mean)},
                                                       {"n_leader", l.n}, {"n_follower", f.n},
                                                       {"t", number(t.t)}, {"df", number(t.df)}, {"p", number(t.p)},
