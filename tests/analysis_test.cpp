@@ -2,6 +2,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/scenario_fixture.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -130,11 +132,9 @@ TEST(Predictors, GridSearchFindsTheEarliestWindowThatPredicts) {
 
 // A short scenario: one dyad, one choice of each type per trial, no robot runs.
 scenarios::Scenario smoke() {
-  scenarios::Scenario s;
+  scenarios::Scenario s = test::short_scenario();
   s.protocol.dyads = 2;
   s.protocol.robot_alone_trials = 1;
-  s.task.trial_duration = 25.0;
-  s.task.choices_per_trial = 3;
   return s;
 }
 

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/scenario_fixture.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -45,10 +47,8 @@ TEST(Calibration, BadTargetsFilesAreRejectedByKey) {
 }
 
 TEST(Calibration, SearchIsDeterministicAndNeverWorsensTheBest) {
-  scenarios::Scenario sc;
+  scenarios::Scenario sc = test::short_scenario();
   sc.protocol.dyads = 1;
-  sc.task.trial_duration = 25.0;
-  sc.task.choices_per_trial = 3;
   CalibrationSpec spec;
   spec.targets = {{"/predictors/1C/mean_time_s", 0.9, 0.05, 1.0}};
   spec.parameters = {{"humans.start_mean.mean", 0.1}};

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/scenario_fixture.h"
+
 #include <cmath>
 
 #include "agents/delay_line.h"
@@ -68,12 +70,7 @@ TEST(Population, BadTraitsAreRejectedByKey) {
   EXPECT_THROW(p.validate(), std::invalid_argument);
 }
 
-scenarios::Scenario short_scenario() {
-  scenarios::Scenario s;
-  s.task.trial_duration = 25.0;
-  s.task.choices_per_trial = 3;
-  return s;
-}
+using test::short_scenario;
 
 TEST(Human, AloneTracksTheBodyPathWithAPlausibleError) {
   scenarios::Scenario sc = short_scenario();

@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/scenario_fixture.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -327,9 +329,7 @@ scenarios::AgentFactory robots_and_scripted() {
 }
 
 TEST(RobotTrial, RunsHrpAndRobotAloneWithItsModesInTheLog) {
-  scenarios::Scenario sc;
-  sc.task.trial_duration = 25.0;
-  sc.task.choices_per_trial = 3;
+  const scenarios::Scenario sc = test::short_scenario();
   for (controllers::Condition c : {controllers::Condition::kHrp, controllers::Condition::kRobotAlone}) {
     const auto spec = scenarios::single_trial(5, c);
     const scenarios::TrialLog log = run_trial(sc, spec, robots_and_scripted(), {.keep_samples = true});

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/scenario_fixture.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <sstream>
@@ -14,13 +16,7 @@ namespace {
 
 using controllers::Condition;
 
-// A short trial holding one choice of each decision type.
-Scenario short_scenario() {
-  Scenario s;
-  s.task.trial_duration = 25.0;
-  s.task.choices_per_trial = 3;
-  return s;
-}
+using test::short_scenario;
 
 // A scripted finger (300 N/m) through the coupling ends within this of its branch.
 constexpr double kBranchTol = 0.005;  // m, the paper's "green" band
