@@ -69,10 +69,10 @@ RobotFit fit_robot_start(const std::vector<ChoiceRecord>& records, const scenari
 }
 
 Experiment run_paper_experiment(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot,
-                                scenarios::Scenario* fitted, RobotFit* fit) {
+                                scenarios::Scenario* fitted, RobotFit* fit, int replication) {
   using controllers::Condition;
   const auto kind = scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel;
-  Experiment e = run_experiment(sc, scenarios::make_agents(sc, kind), jobs, 0, {Condition::kHfop, Condition::kAlone});
+  Experiment e = run_experiment(sc, scenarios::make_agents(sc, kind), jobs, replication, {Condition::kHfop, Condition::kAlone});
   scenarios::Scenario second = sc;
   if (fit_robot) {
     const RobotFit f = fit_robot_start(e.records, sc);
@@ -81,13 +81,39 @@ Experiment run_paper_experiment(const scenarios::Scenario& sc, bool scripted, in
     second.validate();
     if (fit) *fit = f;
   }
-  Experiment r = run_experiment(second, scenarios::make_agents(second, kind), jobs, 0,
+  Experiment r = run_experiment(second, scenarios::make_agents(second, kind), jobs, replication,
                                 {Condition::kHrp, Condition::kRobotAlone});
   e.records.insert(e.records.end(), r.records.begin(), r.records.end());
   e.diverged.insert(e.diverged.end(), r.diverged.begin(), r.diverged.end());
   e.trials += r.trials;
   if (fitted) *fitted = second;
   return e;
+}
+
+}  // namespace dyadsim::analysis
+
+namespace dyadsim::analysis {
+
+Reproduction reproduce(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication) {
+  Reproduction r;
+  RobotFit fit;
+  r.experiment = run_paper_experiment(sc, scripted, jobs, fit_robot, &r.scenario, &fit, replication);
+  r.analysis = analyse(r.experiment.records, r.scenario);
+  nlohmann::ordered_json& s = r.analysis.summary;
+  nlohmann::ordered_json diverged = nlohmann::ordered_json::array();
+  for (const auto& d : r.experiment.diverged) diverged.push_back({{"trial", d.trial}, {"time_s", d.time}, {"what", d.what}});
+  s["diverged_trials"] = diverged;
+  s["agents"] = scripted ? "scripted" : "model";
+  s["replication"] = replication;
+  s["robot_fit"] = fit_robot ? nlohmann::ordered_json{{"from_hfop_leaders", fit.n},
+                                                      {"leader_start_mean_s", fit.leader_mean_s},
+                                                      {"leader_start_sd_s", fit.leader_sd_s},
+                                                      {"onset_offset_s", fit.onset_offset_s},
+                                                      {"start_time_mean_s", fit.start_time_mean_s},
+                                                      {"start_time_sd_s", fit.start_time_sd_s}}
+                             : nlohmann::ordered_json(nullptr);
+  r.findings = check_findings(s);
+  return r;
 }
 
 }  // namespace dyadsim::analysis

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/report.h"
 #include "analysis/summary.h"
 #include "scenarios/scenario.h"
 #include "scenarios/trial.h"
@@ -47,6 +48,17 @@ RobotFit fit_robot_start(const std::vector<ChoiceRecord>& records, const scenari
 // start times are fitted from the HFOP leaders (into *fitted, which is the scenario the
 // HRP and ROBOT_ALONE trials run with). Records: the first phase's, then the second's.
 Experiment run_paper_experiment(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot,
-                                scenarios::Scenario* fitted, RobotFit* fit);
+                                scenarios::Scenario* fitted, RobotFit* fit, int replication = 0);
+
+// One replication end to end, as `dyadsim reproduce` and `dyadsim batch` run it: the
+// experiment, its analysis (summary.json with the robot fit and any diverged trials), and
+// the paper's findings checked.
+struct Reproduction {
+  scenarios::Scenario scenario;  // as run: with the fitted robot
+  Experiment experiment;
+  Analysis analysis;
+  std::vector<FindingCheck> findings;
+};
+Reproduction reproduce(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication = 0);
 
 }  // namespace dyadsim::analysis

@@ -8,6 +8,7 @@ add_executable(dyadsim
   cmd_robot.cpp
   cmd_render.cpp
   cmd_calibrate.cpp
+  cmd_batch.cpp
   scenario_options.cpp
 )
 target_include_directories(dyadsim PRIVATE ${PROJECT_SOURCE_DIR})

@@ -39,28 +39,14 @@ void add_reproduce_command(CLI::App& app) {
     std::filesystem::create_directories(o->out);
 
     const auto start = std::chrono::steady_clock::now();
-    scenarios::Scenario sc;
-    analysis::RobotFit fit;
-    const bool fit_robot = !o->no_fit;
-    analysis::Experiment e = analysis::run_paper_experiment(requested, o->scripted, o->jobs, fit_robot, &sc, &fit);
-    write_resolved_scenario(sc, o->out);  // with the fitted robot: feeding it back (with --no-robot-fit) reproduces the run
+    const analysis::Reproduction r = analysis::reproduce(requested, o->scripted, o->jobs, !o->no_fit);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const analysis::Experiment& e = r.experiment;
+    const analysis::Analysis& a = r.analysis;
+    const auto& findings = r.findings;
     std::cerr << "dyadsim reproduce: " << e.trials << " trials, " << e.records.size() << " choices in " << seconds
               << " s (" << o->jobs << " jobs)\n";
-
-    analysis::Analysis a = analysis::analyse(e.records, sc);
-    nlohmann::ordered_json diverged = nlohmann::ordered_json::array();
-    for (const auto& d : e.diverged) diverged.push_back({{"trial", d.trial}, {"time_s", d.time}, {"what", d.what}});
-    a.summary["diverged_trials"] = diverged;
-    a.summary["agents"] = o->scripted ? "scripted" : "model";
-    a.summary["robot_fit"] = fit_robot ? nlohmann::ordered_json{{"from_hfop_leaders", fit.n},
-                                                                {"leader_start_mean_s", fit.leader_mean_s},
-                                                                {"leader_start_sd_s", fit.leader_sd_s},
-                                                                {"onset_offset_s", fit.onset_offset_s},
-                                                                {"start_time_mean_s", fit.start_time_mean_s},
-                                                                {"start_time_sd_s", fit.start_time_sd_s}}
-                                       : nlohmann::ordered_json(nullptr);
-    const auto findings = analysis::check_findings(a.summary);
+    write_resolved_scenario(r.scenario, o->out);  // with the fitted robot: feeding it back reproduces the run
     const analysis::PlotResult plots = analysis::write_plots(a, e.records, o->out);
     if (!plots.warning.empty()) std::cerr << "dyadsim reproduce: " << plots.warning << '\n';
 

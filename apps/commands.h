@@ -14,5 +14,6 @@ void add_reproduce_command(CLI::App& app);
 void add_robot_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
+void add_batch_command(CLI::App& app);
 
 }  // namespace dyadsim::apps

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   dyadsim::apps::add_robot_command(app);
   dyadsim::apps::add_render_command(app);
   dyadsim::apps::add_calibrate_command(app);
+  dyadsim::apps::add_batch_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -20,6 +20,7 @@ add_executable(dyadsim_tests
   robot_test.cpp
   render_test.cpp
   calibrate_test.cpp
+  batch_test.cpp
 )
 target_include_directories(dyadsim_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dyadsim_tests PRIVATE DYADSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

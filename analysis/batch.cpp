@@ -1,0 +1,77 @@
+#include "analysis/batch.h"
+
+#include <cstdio>
+#include <map>
+#include <ostream>
+
+#include "analysis/stats.h"
+
+namespace dyadsim::analysis {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+// Every numeric leaf of j, by JSON pointer, in document order.
+void leaves(const ordered_json& j, const std::string& at, std::vector<std::pair<std::string, double>>& out) {
+  if (j.is_number()) {
+    out.emplace_back(at, j.get<double>());
+  } else if (j.is_object()) {
+    for (const auto& [k, v] : j.items()) leaves(v, at + "/" + k, out);
+  } else if (j.is_array()) {
+    for (size_t i = 0; i < j.size(); ++i) leaves(j[i], at + "/" + std::to_string(i), out);
+  }
+}
+
+ordered_json number(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
+
+}  // namespace
+
+ordered_json aggregate(const std::vector<ReplicationResult>& reps) {
+  ordered_json a;
+  a["replications"] = reps.size();
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<double>> values;
+  for (const ReplicationResult& r : reps) {
+    std::vector<std::pair<std::string, double>> l;
+    leaves(r.summary, "", l);
+    for (const auto& [k, v] : l) {
+      if (!values.count(k)) order.push_back(k);
+      values[k].push_back(v);
+    }
+  }
+  ordered_json figures = ordered_json::object();
+  for (const std::string& k : order) {
+    const std::vector<double>& v = values[k];
+    const Summary s = summarize(v);
+    double lo = v.front(), hi = v.front();
+    for (double x : v) lo = std::min(lo, x), hi = std::max(hi, x);
+    figures[k] = {{"mean", number(s.mean)}, {"sd", number(s.sd)}, {"min", lo}, {"max", hi}, {"n", s.n}};
+  }
+  a["figures"] = figures;
+  ordered_json findings = ordered_json::array();
+  if (!reps.empty())
+    for (size_t i = 0; i < reps.front().findings.size(); ++i) {
+      int yes = 0;
+      for (const ReplicationResult& r : reps) yes += r.findings.at(i).reproduced;
+      const FindingCheck& f = reps.front().findings[i];
+      findings.push_back({{"id", f.id}, {"section", f.section}, {"statement", f.statement}, {"paper", f.paper},
+                          {"fraction_reproduced", double(yes) / double(reps.size())}});
+    }
+  a["findings"] = findings;
+  return a;
+}
+
+void write_aggregate_md(const ordered_json& a, std::ostream& os) {
+  os << "# dyadsim batch: " << a["replications"] << " replications\n\n"
+     << "| section | finding | paper | reproduced in |\n|---|---|---|---|\n";
+  for (const auto& f : a["findings"]) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f %%", 100.0 * f["fraction_reproduced"].get<double>());
+    os << "| " << f["section"].get<std::string>() << " | " << f["statement"].get<std::string>() << " | "
+       << f["paper"].get<std::string>() << " | " << buf << " |\n";
+  }
+  os << "\nEvery summary figure's distribution over the replications is in aggregate.json.\n";
+}
+
+}  // namespace dyadsim::analysis

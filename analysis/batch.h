@@ -1,0 +1,24 @@
+// Many replications of the paper's experiment, and what they say together: the
+// distribution of every summary figure over replications, and the fraction of
+// replications in which each of the paper's findings holds.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <vector>
+
+#include "analysis/report.h"
+
+namespace dyadsim::analysis {
+
+struct ReplicationResult {
+  nlohmann::ordered_json summary;
+  std::vector<FindingCheck> findings;
+};
+
+// aggregate.json: "replications", "figures" (every numeric leaf of summary.json, by JSON
+// pointer: mean, sd, min, max, n), "findings" (id, statement, paper, fraction reproduced).
+nlohmann::ordered_json aggregate(const std::vector<ReplicationResult>& reps);
+void write_aggregate_md(const nlohmann::ordered_json& aggregate, std::ostream& os);
+
+}  // namespace dyadsim::analysis
