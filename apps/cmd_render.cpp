@@ -1,6 +1,7 @@
 // dyadsim render: one trial of a condition, and what its subjects saw, as PNG frames or a
 // video (render/).
 #include <charconv>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -163,6 +164,15 @@ void add_render_command(CLI::App& app) {
       j["output"] = {{"kind", "png"}, {"pattern", "frame_%06d.png"}, {"compression_level", 1}, {"filter", "none"}};
     }
     write_file_atomic(o->out / "render.json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+    // trial.json of a rendered run also records the renderer, so a run that fell back to an
+    // unexpected one is visible where the run is described.
+    {
+      std::ifstream in(o->out / "trial.json");
+      nlohmann::ordered_json t = nlohmann::ordered_json::parse(in);
+      t["gl_renderer"] = summary.gl.renderer;
+      t["gl_version"] = summary.gl.version;
+      write_file_atomic(o->out / "trial.json", [&](std::ostream& os) { os << t.dump(2) << '\n'; });
+    }
 
     const double n = std::max(summary.frames, 1);
     std::cout << "dyadsim render: " << o->condition << ", " << summary.frames << " frames of "
