@@ -13,10 +13,6 @@ inline constexpr double kEnergyRelDrift = 1e-6;
 // Cable stretch vs the static prediction F / k, relative (the rig is at rest: exact up to
 // the settling of the Coulomb friction and rounding).
 inline constexpr double kStaticRelTol = 1e-3;
-
-}  // namespace dyadsim::test
-
-namespace dyadsim::test {
 // Bare handle (no coupling, no friction) accelerated by a tip force: the only departure
 // from F = m a is the cable's compliance ringing, far below a percent.
 inline constexpr double kBareMassRelTol = 0.01;
