@@ -68,52 +68,70 @@ RobotFit fit_robot_start(const std::vector<ChoiceRecord>& records, const scenari
   return f;
 }
 
-Experiment run_paper_experiment(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot,
-                                scenarios::Scenario* fitted, RobotFit* fit, int replication) {
+HumanPhase human_phase(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication) {
   using controllers::Condition;
   const auto kind = scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel;
-  Experiment e = run_experiment(sc, scenarios::make_agents(sc, kind), jobs, replication, {Condition::kHfop, Condition::kAlone});
-  scenarios::Scenario second = sc;
-  if (fit_robot) {
-    const RobotFit f = fit_robot_start(e.records, sc);
-    second.robot.start_time_mean_s = f.start_time_mean_s;
-    second.robot.start_time_sd_s = f.start_time_sd_s;
-    second.validate();
-    if (fit) *fit = f;
-  }
-  Experiment r = run_experiment(second, scenarios::make_agents(second, kind), jobs, replication,
-                                {Condition::kHrp, Condition::kRobotAlone});
-  e.records.insert(e.records.end(), r.records.begin(), r.records.end());
-  e.diverged.insert(e.diverged.end(), r.diverged.begin(), r.diverged.end());
-  e.trials += r.trials;
-  if (fitted) *fitted = second;
-  return e;
+  HumanPhase h;
+  h.fit_robot = fit_robot;
+  h.scripted = scripted;
+  h.replication = replication;
+  h.experiment = run_experiment(sc, scenarios::make_agents(sc, kind), jobs, replication, {Condition::kHfop, Condition::kAlone});
+  return h;
+}
+
+Experiment run_paper_experiment(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot,
+                                scenarios::Scenario* fitted, RobotFit* fit, int replication) {
+  const Reproduction r = complete(human_phase(sc, scripted, jobs, fit_robot, replication), sc, jobs);
+  if (fitted) *fitted = r.scenario;
+  if (fit) *fit = r.fit;
+  return r.experiment;
 }
 
 }  // namespace dyadsim::analysis
 
 namespace dyadsim::analysis {
 
-Reproduction reproduce(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication) {
+Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, int jobs) {
+  using controllers::Condition;
   Reproduction r;
-  RobotFit fit;
-  r.experiment = run_paper_experiment(sc, scripted, jobs, fit_robot, &r.scenario, &fit, replication);
+  r.scenario = sc;
+  if (phase.fit_robot) {
+    // Fitted here, not in the human phase: the onset offset depends on this cell's
+    // robot.movement_time_s.
+    r.fit = fit_robot_start(phase.experiment.records, sc);
+    r.scenario.robot.start_time_mean_s = r.fit.start_time_mean_s;
+    r.scenario.robot.start_time_sd_s = r.fit.start_time_sd_s;
+    r.scenario.validate();
+  }
+  const auto kind = phase.scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel;
+  const Experiment robot = run_experiment(r.scenario, scenarios::make_agents(r.scenario, kind), jobs, phase.replication,
+                                          {Condition::kHrp, Condition::kRobotAlone});
+  r.experiment = phase.experiment;
+  r.experiment.records.insert(r.experiment.records.end(), robot.records.begin(), robot.records.end());
+  r.experiment.diverged.insert(r.experiment.diverged.end(), robot.diverged.begin(), robot.diverged.end());
+  r.experiment.trials += robot.trials;
+
   r.analysis = analyse(r.experiment.records, r.scenario);
   nlohmann::ordered_json& s = r.analysis.summary;
   nlohmann::ordered_json diverged = nlohmann::ordered_json::array();
   for (const auto& d : r.experiment.diverged) diverged.push_back({{"trial", d.trial}, {"time_s", d.time}, {"what", d.what}});
   s["diverged_trials"] = diverged;
-  s["agents"] = scripted ? "scripted" : "model";
-  s["replication"] = replication;
-  s["robot_fit"] = fit_robot ? nlohmann::ordered_json{{"from_hfop_leaders", fit.n},
-                                                      {"leader_start_mean_s", fit.leader_mean_s},
-                                                      {"leader_start_sd_s", fit.leader_sd_s},
-                                                      {"onset_offset_s", fit.onset_offset_s},
-                                                      {"start_time_mean_s", fit.start_time_mean_s},
-                                                      {"start_time_sd_s", fit.start_time_sd_s}}
-                             : nlohmann::ordered_json(nullptr);
+  s["agents"] = phase.scripted ? "scripted" : "model";
+  s["replication"] = phase.replication;
+  const RobotFit& fit = r.fit;
+  s["robot_fit"] = phase.fit_robot ? nlohmann::ordered_json{{"from_hfop_leaders", fit.n},
+                                                            {"leader_start_mean_s", fit.leader_mean_s},
+                                                            {"leader_start_sd_s", fit.leader_sd_s},
+                                                            {"onset_offset_s", fit.onset_offset_s},
+                                                            {"start_time_mean_s", fit.start_time_mean_s},
+                                                            {"start_time_sd_s", fit.start_time_sd_s}}
+                                   : nlohmann::ordered_json(nullptr);
   r.findings = check_findings(s);
   return r;
+}
+
+Reproduction reproduce(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication) {
+  return complete(human_phase(sc, scripted, jobs, fit_robot, replication), sc, jobs);
 }
 
 }  // namespace dyadsim::analysis

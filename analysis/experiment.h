@@ -55,10 +55,23 @@ Experiment run_paper_experiment(const scenarios::Scenario& sc, bool scripted, in
 // the paper's findings checked.
 struct Reproduction {
   scenarios::Scenario scenario;  // as run: with the fitted robot
+  RobotFit fit;
   Experiment experiment;
   Analysis analysis;
   std::vector<FindingCheck> findings;
 };
 Reproduction reproduce(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication = 0);
+
+// The same in two phases. The human phase (HFOP and ALONE trials) does
+// not depend on any robot.* key, so a sweep over robot keys runs it once per replication
+// and completes it per cell: complete(human_phase(base), cell) == reproduce(cell) whenever
+// the cell differs from base in robot.* keys only (tested).
+struct HumanPhase {
+  Experiment experiment;  // HFOP and ALONE
+  bool fit_robot = true, scripted = false;
+  int replication = 0;
+};
+HumanPhase human_phase(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication);
+Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, int jobs);
 
 }  // namespace dyadsim::analysis

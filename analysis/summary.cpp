@@ -169,16 +169,23 @@ Analysis analyse(std::vector<ChoiceRecord>& records, const scenarios::Scenario& 
   j["start_times"] = starts;
 
   // Dominance in HRP: who led, the human (partner 0) or the robot.
-  int human = 0, led = 0;
+  // Conflicts (OPPO) won by the robot: its side was taken.
+  int human = 0, led = 0, conflicts = 0, robot_won = 0;
   for (const ChoiceRecord* r : analysed)
     if (r->condition == Condition::kHrp && r->leader >= 0) {
       ++led;
       human += r->leader == 0;
+      if (r->decision_type == DecisionType::kOppo) {
+        ++conflicts;
+        robot_won += r->leader == 1;
+      }
     }
   const BinomialTest b = binomial_test(human, led, 0.5);
   j["dominance"] = {{"human_lead_fraction", number(led ? double(human) / led : kNaN)},
                     {"robot_lead_fraction", number(led ? double(led - human) / led : kNaN)},
-                    {"n", led}, {"p", number(b.p)}};
+                    {"n", led}, {"p", number(b.p)},
+                    {"conflicts_won_by_robot_fraction", number(conflicts ? double(robot_won) / conflicts : kNaN)},
+                    {"conflicts", conflicts}};
   j["choices_recorded"] = recorded;
   j["choices_analysed"] = analysed.size();
   return a;

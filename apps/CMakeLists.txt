@@ -9,6 +9,7 @@ add_executable(dyadsim
   cmd_render.cpp
   cmd_calibrate.cpp
   cmd_batch.cpp
+  cmd_sweep.cpp
   scenario_options.cpp
 )
 target_include_directories(dyadsim PRIVATE ${PROJECT_SOURCE_DIR})

@@ -15,5 +15,6 @@ void add_robot_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 void add_batch_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
 
 }  // namespace dyadsim::apps

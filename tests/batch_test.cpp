@@ -35,5 +35,19 @@ TEST(Batch, ReplicationsDifferAndEachIsReproducible) {
   EXPECT_EQ(r1.analysis.summary["replication"], 1);
 }
 
+TEST(Batch, ReusedHumanTrialsGiveTheSameResultAsRecomputingForRobotKeys) {
+  scenarios::Scenario base = test::short_scenario();
+  base.protocol.dyads = 1;
+  base.protocol.robot_alone_trials = 1;
+  scenarios::Scenario cell = base;
+  scenarios::apply_override(cell, "robot.force_threshold_N=0.4");
+  scenarios::apply_override(cell, "robot.movement_time_s=0.8");  // changes the fit's onset offset too
+  const HumanPhase shared = human_phase(base, false, 2, true, 3);
+  const Reproduction reused = complete(shared, cell, 2);
+  const Reproduction fresh = reproduce(cell, false, 2, true, 3);
+  EXPECT_EQ(reused.analysis.summary.dump(), fresh.analysis.summary.dump());
+  EXPECT_EQ(scenarios::to_yaml(reused.scenario), scenarios::to_yaml(fresh.scenario));
+}
+
 }  // namespace
 }  // namespace dyadsim::analysis

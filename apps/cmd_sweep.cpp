@@ -1,0 +1,156 @@
+// dyadsim sweep: a batch per cell of a grid over any scenario keys, with the statistical
+// power of each of the paper's comparisons at the protocol's sample size (the fraction of
+// replications in which it is reproduced). A grid over robot.* keys only runs the human
+// trials (HFOP, ALONE) once per replication and reuses them in every cell.
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "analysis/batch.h"
+#include "analysis/experiment.h"
+#include "apps/atomic_file.h"
+#include "apps/commands.h"
+#include "apps/scenario_options.h"
+
+namespace dyadsim::apps {
+
+namespace {
+
+struct Axis {
+  std::string key;
+  std::vector<std::string> values;
+};
+
+Axis parse_axis(const std::string& spec) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
+    throw std::invalid_argument("--grid " + spec + ": expected key=v1,v2,...");
+  Axis a{spec.substr(0, eq), {}};
+  for (size_t from = eq + 1; from <= spec.size();) {
+    const size_t comma = std::min(spec.find(',', from), spec.size());
+    if (comma == from) throw std::invalid_argument("--grid " + spec + ": empty value");
+    a.values.push_back(spec.substr(from, comma - from));
+    from = comma + 1;
+  }
+  return a;
+}
+
+double fig(const nlohmann::ordered_json& agg, const std::string& pointer) {
+  const auto& f = agg["figures"];
+  return f.contains(pointer) && f[pointer]["mean"].is_number() ? f[pointer]["mean"].get<double>() : NAN;
+}
+
+std::string num(double v) {
+  if (std::isnan(v)) return "NA";
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app) {
+  struct Options {
+    ScenarioOptions scenario;
+    std::vector<std::string> grid;
+    int replications = 20;
+    int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    std::filesystem::path out = "out/sweep";
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep",
+      "Run a batch of replications per cell of a grid (--grid key=v1,v2,... repeatable; any scenario\n"
+      "key) and write DIR/sweep.csv (one row per cell: HRP performance per decision type, human-lead\n"
+      "fraction, conflicts won by the robot, and the power of each of the paper's comparisons),\n"
+      "DIR/sweep.md (the best cells) and DIR/cell_NNN/aggregate.json.");
+  o->scenario.add_to(*cmd);
+  cmd->add_option("--grid", o->grid, "key=v1,v2,... (repeatable)")->required();
+  cmd->add_option("--replications,-n", o->replications, "Replications per cell")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--jobs,-j", o->jobs, "Trials run at once (results do not depend on it)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
+  cmd->callback([o] {
+    const scenarios::Scenario base = o->scenario.resolve();
+    std::vector<Axis> axes;
+    for (const std::string& g : o->grid) axes.push_back(parse_axis(g));
+    // The cells: the cartesian product, the last axis fastest.
+    std::vector<std::vector<std::string>> cells{{}};
+    for (const Axis& a : axes) {
+      std::vector<std::vector<std::string>> next;
+      for (const auto& c : cells)
+        for (const std::string& v : a.values) {
+          next.push_back(c);
+          next.back().push_back(a.key + "=" + v);
+        }
+      cells = std::move(next);
+    }
+    std::vector<scenarios::Scenario> scenarios;
+    for (const auto& c : cells) {
+      scenarios::Scenario s = base;
+      for (const std::string& set : c) scenarios::apply_override(s, set);
+      s.validate();  // a bad cell fails before anything runs
+      scenarios.push_back(s);
+    }
+    bool robot_only = true;
+    for (const Axis& a : axes) robot_only = robot_only && a.key.rfind("robot.", 0) == 0;
+
+    std::vector<std::vector<analysis::ReplicationResult>> results(cells.size());
+    for (int r = 0; r < o->replications; ++r) {
+      std::optional<analysis::HumanPhase> shared;
+      if (robot_only) shared = analysis::human_phase(base, false, o->jobs, true, r);
+      for (size_t c = 0; c < cells.size(); ++c) {
+        const analysis::Reproduction run = shared ? analysis::complete(*shared, scenarios[c], o->jobs)
+                                                  : analysis::reproduce(scenarios[c], false, o->jobs, true, r);
+        results[c].push_back({run.analysis.summary, run.findings});
+      }
+      std::cerr << "dyadsim sweep: replication " << r + 1 << "/" << o->replications << " of " << cells.size()
+                << " cells done" << (robot_only ? " (human trials shared across cells)" : "") << '\n';
+    }
+
+    std::filesystem::create_directories(o->out);
+    write_resolved_scenario(base, o->out);
+    std::string csv;
+    for (const Axis& a : axes) csv += a.key + ",";
+    csv += "hrp_same,hrp_one,hrp_oppo,human_lead_fraction,conflicts_won_by_robot_fraction";
+    const auto first = analysis::aggregate(results[0]);
+    for (const auto& f : first["findings"]) csv += ",power:" + f["id"].get<std::string>();
+    csv += '\n';
+    size_t best_lead = 0, best_perf = 0;
+    double best_lead_err = INFINITY, best_perf_v = -INFINITY;
+    for (size_t c = 0; c < cells.size(); ++c) {
+      const auto agg = analysis::aggregate(results[c]);
+      char name[32];
+      std::snprintf(name, sizeof name, "cell_%03zu", c);
+      std::filesystem::create_directories(o->out / name);
+      nlohmann::ordered_json with_cell = agg;
+      with_cell["cell"] = cells[c];
+      write_file_atomic(o->out / name / "aggregate.json", [&](std::ostream& os) { os << with_cell.dump(2) << '\n'; });
+      for (const std::string& set : cells[c]) csv += set.substr(set.find('=') + 1) + ",";
+      const double same = fig(agg, "/performance/HRP/SAME/mean"), one = fig(agg, "/performance/HRP/ONE/mean"),
+                   oppo = fig(agg, "/performance/HRP/OPPO/mean"), lead = fig(agg, "/dominance/human_lead_fraction"),
+                   won = fig(agg, "/dominance/conflicts_won_by_robot_fraction");
+      csv += num(same) + "," + num(one) + "," + num(oppo) + "," + num(lead) + "," + num(won);
+      for (const auto& f : agg["findings"]) csv += "," + num(f["fraction_reproduced"].get<double>());
+      csv += '\n';
+      if (std::abs(lead - 0.66) < best_lead_err) best_lead_err = std::abs(lead - 0.66), best_lead = c;
+      const double perf = (same + one + oppo) / 3.0;
+      if (perf > best_perf_v) best_perf_v = perf, best_perf = c;
+    }
+    write_file_atomic(o->out / "sweep.csv", [&](std::ostream& os) { os << csv; });
+    auto describe = [&](size_t c) {
+      std::string s;
+      for (const std::string& set : cells[c]) s += (s.empty() ? "" : ", ") + set;
+      return s;
+    };
+    std::string md = "# dyadsim sweep: " + std::to_string(cells.size()) + " cells × " +
+                     std::to_string(o->replications) + " replications\n\n" +
+                     "- Human-lead fraction closest to the paper's 66 %: **" + describe(best_lead) + "**\n" +
+                     "- Highest mean HRP performance: **" + describe(best_perf) + "**\n\n" +
+                     "Per cell figures and the power of each comparison (fraction of replications in which it\n"
+                     "is reproduced at the protocol's sample size) are in sweep.csv.\n";
+    write_file_atomic(o->out / "sweep.md", [&](std::ostream& os) { os << md; });
+    std::cout << md;
+  });
+}
+
+}  // namespace dyadsim::apps
