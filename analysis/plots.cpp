@@ -109,19 +109,24 @@ PlotResult write_plots(const Analysis& a, const std::vector<ChoiceRecord>& recor
                        "'' using 1:5 with steps lw 2 dt 2 title 'HRP follower'\n"});
   }
 
+  return draw_with_gnuplot(plots, scripts);
+}
+
+PlotResult draw_with_gnuplot(const fs::path& plots, const std::vector<std::pair<std::string, std::string>>& scripts) {
   PlotResult out;
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
-    out.warning = "gnuplot not found: plot data and scripts written to plots/, no images (apt-get install gnuplot-nox)";
-  }
+  const std::string folder = plots.filename().string();
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
+    out.warning = "gnuplot not found: plot data and scripts written to " + folder +
+                  "/, no images (apt-get install gnuplot-nox)";
   for (const auto& [name, body] : scripts) {
     std::ofstream(plots / (name + ".gp")) << both_terminals(name, body);
     if (!out.warning.empty()) continue;
     const std::string cmd = "cd '" + plots.string() + "' && gnuplot '" + name + ".gp' > /dev/null 2>&1";
     if (std::system(cmd.c_str()) != 0) {
-      out.warning = "gnuplot failed on plots/" + name + ".gp";
+      out.warning = "gnuplot failed on " + folder + "/" + name + ".gp";
       continue;
     }
-    out.images.push_back("plots/" + name + ".png");
+    out.images.push_back(folder + "/" + name + ".png");
   }
   return out;
 }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/summary.h"
@@ -18,5 +19,11 @@ struct PlotResult {
 // Writes DIR/plots/*.dat, *.gp and runs gnuplot to draw *.png and *.svg.
 PlotResult write_plots(const Analysis& a, const std::vector<ChoiceRecord>& records,
                        const std::filesystem::path& dir);
+
+// Writes each (name, gnuplot body) as folder/name.gp, with PNG and SVG terminals, and runs
+// gnuplot in `folder` (its .dat files are the caller's). Images are named relative to the
+// folder's parent.
+PlotResult draw_with_gnuplot(const std::filesystem::path& folder,
+                             const std::vector<std::pair<std::string, std::string>>& scripts);
 
 }  // namespace dyadsim::analysis

@@ -9,6 +9,7 @@
 
 #include "analysis/batch.h"
 #include "analysis/experiment.h"
+#include "analysis/plots.h"
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
 #include "apps/scenario_options.h"
@@ -137,6 +138,34 @@ void add_sweep_command(CLI::App& app) {
       if (perf > best_perf_v) best_perf_v = perf, best_perf = c;
     }
     write_file_atomic(o->out / "sweep.csv", [&](std::ostream& os) { os << csv; });
+
+    // Heatmaps of the main figures over a two-key grid (rows: first key, columns: second).
+    if (axes.size() == 2) {
+      const auto plots = o->out / "plots";
+      std::filesystem::create_directories(plots);
+      const std::vector<std::pair<std::string, std::string>> figures = {
+          {"hrp_performance", "/performance/HRP/ALL/mean"},
+          {"human_lead_fraction", "/dominance/human_lead_fraction"},
+          {"conflicts_won_by_robot", "/dominance/conflicts_won_by_robot_fraction"}};
+      std::vector<std::pair<std::string, std::string>> scripts;
+      for (const auto& [name, pointer] : figures) {
+        std::ofstream d(plots / (name + ".dat"));
+        d << "# " << axes[0].key << " index, " << axes[1].key << " index, " << pointer << "\n";
+        for (size_t i = 0; i < axes[0].values.size(); ++i) {
+          for (size_t k = 0; k < axes[1].values.size(); ++k)
+            d << i << ' ' << k << ' ' << num(fig(analysis::aggregate(results[i * axes[1].values.size() + k]), pointer)) << '\n';
+          d << '\n';
+        }
+        std::string xt, yt;
+        for (size_t i = 0; i < axes[0].values.size(); ++i) xt += (i ? ", " : "") + ("'" + axes[0].values[i] + "' ") + std::to_string(i);
+        for (size_t k = 0; k < axes[1].values.size(); ++k) yt += (k ? ", " : "") + ("'" + axes[1].values[k] + "' ") + std::to_string(k);
+        scripts.push_back({name, "set title '" + name + " (mean over replications)'\nset xlabel '" + axes[0].key +
+                                     "'\nset ylabel '" + axes[1].key + "'\nset xtics (" + xt + ")\nset ytics (" + yt +
+                                     ")\nset datafile missing 'NA'\nplot '" + name + ".dat' using 1:2:3 with image notitle\n"});
+      }
+      const analysis::PlotResult drawn = analysis::draw_with_gnuplot(plots, scripts);
+      if (!drawn.warning.empty()) std::cerr << "dyadsim sweep: " << drawn.warning << '\n';
+    }
     auto describe = [&](size_t c) {
       std::string s;
       for (const std::string& set : cells[c]) s += (s.empty() ? "" : ", ") + set;
