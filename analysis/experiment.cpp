@@ -79,14 +79,6 @@ HumanPhase human_phase(const scenarios::Scenario& sc, bool scripted, int jobs, b
   return h;
 }
 
-Experiment run_paper_experiment(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot,
-                                scenarios::Scenario* fitted, RobotFit* fit, int replication) {
-  const Reproduction r = complete(human_phase(sc, scripted, jobs, fit_robot, replication), sc, jobs);
-  if (fitted) *fitted = r.scenario;
-  if (fit) *fit = r.fit;
-  return r.experiment;
-}
-
 }  // namespace dyadsim::analysis
 
 namespace dyadsim::analysis {

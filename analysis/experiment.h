@@ -44,12 +44,6 @@ struct RobotFit {
 };
 RobotFit fit_robot_start(const std::vector<ChoiceRecord>& records, const scenarios::Scenario& sc);
 
-// The paper's experiment: HFOP and ALONE trials first; then, if fit_robot, the robot's
-// start times are fitted from the HFOP leaders (into *fitted, which is the scenario the
-// HRP and ROBOT_ALONE trials run with). Records: the first phase's, then the second's.
-Experiment run_paper_experiment(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot,
-                                scenarios::Scenario* fitted, RobotFit* fit, int replication = 0);
-
 // One replication end to end, as `dyadsim reproduce` and `dyadsim batch` run it: the
 // experiment, its analysis (summary.json with the robot fit and any diverged trials), and
 // the paper's findings checked.

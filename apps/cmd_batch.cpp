@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <thread>
 
 #include "analysis/batch.h"
 #include "analysis/experiment.h"
@@ -30,7 +29,7 @@ void add_batch_command(CLI::App& app) {
   struct Options {
     ScenarioOptions scenario;
     int replications = 20;
-    int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    int jobs = default_jobs();
     bool scripted = false;
     bool no_fit = false;
     std::filesystem::path out = "out/batch";
@@ -45,7 +44,7 @@ void add_batch_command(CLI::App& app) {
       "are kept, partial ones redone.");
   o->scenario.add_to(*cmd);
   cmd->add_option("--replications,-n", o->replications, "Replications")->check(CLI::Range(1, 100000))->capture_default_str();
-  cmd->add_option("--jobs,-j", o->jobs, "Trials run at once (results do not depend on it)")->check(CLI::Range(1, 1024));
+  add_jobs_option(*cmd, o->jobs);
   cmd->add_flag("--no-robot-fit", o->no_fit, "Keep the scenario's robot start times");
   cmd->add_flag("--scripted", o->scripted, "Scripted agents on every handle");
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();

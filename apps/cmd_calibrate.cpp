@@ -1,7 +1,6 @@
 // dyadsim calibrate: search the human population's parameters against a targets file.
 #include <charconv>
 #include <iostream>
-#include <thread>
 
 #include "analysis/calibrate.h"
 #include "apps/atomic_file.h"
@@ -15,7 +14,7 @@ void add_calibrate_command(CLI::App& app) {
     ScenarioOptions scenario;
     std::filesystem::path targets = "scenarios/calibration/targets.yaml";
     std::optional<int> evaluations;
-    int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    int jobs = default_jobs();
     std::filesystem::path out = "out/calibrate";
   };
   auto o = std::make_shared<Options>();
@@ -27,7 +26,7 @@ void add_calibrate_command(CLI::App& app) {
   o->scenario.add_to(*cmd);
   cmd->add_option("--targets", o->targets, "Targets file")->capture_default_str();
   cmd->add_option("--evaluations", o->evaluations, "Budget, overriding the targets file's");
-  cmd->add_option("--jobs,-j", o->jobs, "Trials run at once")->check(CLI::Range(1, 1024));
+  add_jobs_option(*cmd, o->jobs);
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->callback([o] {
     const scenarios::Scenario start = o->scenario.resolve();

@@ -2,7 +2,6 @@
 // did, with the paper's tables side by side with the simulated ones.
 #include <chrono>
 #include <iostream>
-#include <thread>
 
 #include "analysis/experiment.h"
 #include "analysis/plots.h"
@@ -17,7 +16,7 @@ namespace dyadsim::apps {
 void add_reproduce_command(CLI::App& app) {
   struct Options {
     ScenarioOptions scenario;
-    int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    int jobs = default_jobs();
     bool scripted = false;
     bool no_fit = false;
     std::filesystem::path out = "out/reproduce";
@@ -29,7 +28,7 @@ void add_reproduce_command(CLI::App& app) {
       "Writes DIR/choices.csv (one row per recorded choice), DIR/summary.json, DIR/report.md,\n"
       "DIR/index.html, DIR/plots/ and DIR/scenario.resolved.yaml; prints the report.");
   o->scenario.add_to(*cmd);
-  cmd->add_option("--jobs,-j", o->jobs, "Trials run at once (results do not depend on it)")->check(CLI::Range(1, 1024));
+  add_jobs_option(*cmd, o->jobs);
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->add_flag("--no-robot-fit", o->no_fit,
                 "Keep the scenario's robot.start_time_* instead of fitting them to the HFOP leaders");

@@ -5,7 +5,6 @@
 #include <charconv>
 #include <cstdio>
 #include <iostream>
-#include <thread>
 
 #include "analysis/batch.h"
 #include "analysis/experiment.h"
@@ -55,7 +54,7 @@ void add_sweep_command(CLI::App& app) {
     ScenarioOptions scenario;
     std::vector<std::string> grid;
     int replications = 20;
-    int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    int jobs = default_jobs();
     std::filesystem::path out = "out/sweep";
   };
   auto o = std::make_shared<Options>();
@@ -68,7 +67,7 @@ void add_sweep_command(CLI::App& app) {
   o->scenario.add_to(*cmd);
   cmd->add_option("--grid", o->grid, "key=v1,v2,... (repeatable)")->required();
   cmd->add_option("--replications,-n", o->replications, "Replications per cell")->check(CLI::Range(1, 100000))->capture_default_str();
-  cmd->add_option("--jobs,-j", o->jobs, "Trials run at once (results do not depend on it)")->check(CLI::Range(1, 1024));
+  add_jobs_option(*cmd, o->jobs);
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->callback([o] {
     const scenarios::Scenario base = o->scenario.resolve();

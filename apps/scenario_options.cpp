@@ -1,6 +1,8 @@
 #include "apps/scenario_options.h"
 
+#include <algorithm>
 #include <iostream>
+#include <thread>
 
 #include "apps/atomic_file.h"
 #include "scenarios/trial_io.h"
@@ -17,6 +19,12 @@ scenarios::Scenario ScenarioOptions::resolve() const {
   scenarios::Scenario s = scenarios::resolve_scenario(file.value_or(std::filesystem::path{}), sets);
   if (seed) s.seed = *seed;  // the seed is any uint64: nothing to validate
   return s;
+}
+
+int default_jobs() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
+void add_jobs_option(CLI::App& cmd, int& jobs) {
+  cmd.add_option("--jobs,-j", jobs, "Trials run at once (results do not depend on it)")->check(CLI::Range(1, 1024));
 }
 
 void write_resolved_scenario(const scenarios::Scenario& s, const std::filesystem::path& dir) {

@@ -24,6 +24,10 @@ struct ScenarioOptions {
   scenarios::Scenario resolve() const;
 };
 
+// --jobs/-j: how many trials run at once (results never depend on it); default: the cores.
+int default_jobs();
+void add_jobs_option(CLI::App& cmd, int& jobs);
+
 // Writes DIR/scenario.resolved.yaml: every value, defaults included.
 void write_resolved_scenario(const scenarios::Scenario& s, const std::filesystem::path& dir);
 
