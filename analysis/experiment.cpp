@@ -19,10 +19,12 @@ Experiment run_experiment(const scenarios::Scenario& sc, const scenarios::AgentF
     std::optional<DivergedTrial> diverged;
   };
   auto trials = scenarios::expand_protocol(sc.protocol, sc.seed, replication);
-  if (!only.empty())
-    std::erase_if(trials, [&](const scenarios::TrialSpec& t) {
-      return std::find(only.begin(), only.end(), t.condition) == only.end();
-    });
+  // Work that cannot change a result is not done. A training trial changes nothing unless
+  // it is analysed: every trial draws its own streams, and the subjects do not learn.
+  std::erase_if(trials, [&](const scenarios::TrialSpec& t) {
+    return (t.training && !sc.analysis.include_training) ||
+           (!only.empty() && std::find(only.begin(), only.end(), t.condition) == only.end());
+  });
   const auto scored = scenarios::run_trials<Scored>(
       sc, trials, agents, {.keep_samples = true}, jobs, [&sc](const scenarios::TrialLog& log) {
         Scored s;

@@ -8,6 +8,7 @@
 
 #include "analysis/extract.h"
 #include "analysis/stats.h"
+#include "scenarios/protocol.h"
 
 namespace dyadsim::analysis {
 
@@ -56,13 +57,11 @@ Analysis analyse(std::vector<ChoiceRecord>& records, const scenarios::Scenario& 
   ordered_json& j = a.summary;
   const auto& ap = sc.analysis;
 
-  // Recorded choices, training included (the paper's counts).
-  ordered_json recorded = ordered_json::object();
-  for (Condition c : kConditions) {
-    int n = 0;
-    for (const ChoiceRecord& r : records) n += r.condition == c;
-    recorded[std::string(controllers::to_string(c))] = n;
-  }
+  // Recorded choices, training included (the paper's counts): the protocol's, whether or
+  // not its training trials were simulated.
+  const scenarios::ChoiceCounts n =
+      scenarios::recorded_choices(scenarios::expand_protocol(sc.protocol, sc.seed), sc.task.choices_per_trial);
+  const ordered_json recorded = {{"HFOP", n.hfop}, {"HRP", n.hrp}, {"ALONE", n.alone}, {"ROBOT_ALONE", n.robot_alone}};
 
   // The analysed sample, and its performance.
   std::vector<ChoiceRecord*> analysed_mut;

@@ -25,7 +25,7 @@ void add_reproduce_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "reproduce",
       "Run the paper's protocol (default: the built-in paper scenario) and analyse it as the paper did.\n"
-      "Writes DIR/choices.csv (one row per recorded choice), DIR/summary.json, DIR/report.md,\n"
+      "Writes DIR/choices.csv (one row per analysed choice), DIR/summary.json, DIR/report.md,\n"
       "DIR/index.html, DIR/plots/ and DIR/scenario.resolved.yaml; prints the report.");
   o->scenario.add_to(*cmd);
   add_jobs_option(*cmd, o->jobs);
@@ -43,7 +43,7 @@ void add_reproduce_command(CLI::App& app) {
     const analysis::Experiment& e = r.experiment;
     const analysis::Analysis& a = r.analysis;
     const auto& findings = r.findings;
-    std::cerr << "dyadsim reproduce: " << e.trials << " trials, " << e.records.size() << " choices in " << seconds
+    std::cerr << "dyadsim reproduce: " << e.trials << " trials simulated, " << e.records.size() << " choices in " << seconds
               << " s (" << o->jobs << " jobs)\n";
     write_resolved_scenario(r.scenario, o->out);  // with the fitted robot: feeding it back reproduces the run
     const analysis::PlotResult plots = analysis::write_plots(a, e.records, o->out);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "analysis/experiment.h"
+#include "scenarios/agent_factory.h"
 #include "tests/scenario_fixture.h"
 
 namespace dyadsim::analysis {
@@ -47,6 +48,22 @@ TEST(Batch, ReusedHumanTrialsGiveTheSameResultAsRecomputingForRobotKeys) {
   const Reproduction fresh = reproduce(cell, false, 2, true, 3);
   EXPECT_EQ(reused.analysis.summary.dump(), fresh.analysis.summary.dump());
   EXPECT_EQ(scenarios::to_yaml(reused.scenario), scenarios::to_yaml(fresh.scenario));
+}
+
+TEST(Batch, SkippingTheTrainingTrialsChangesNoResult) {
+  scenarios::Scenario skip = test::short_scenario();
+  skip.protocol.dyads = 1;
+  scenarios::Scenario all = skip;
+  all.analysis.include_training = true;
+  const auto agents = scenarios::make_agents(skip, scenarios::AgentKind::kModel);
+  Experiment everything = run_experiment(all, agents, 2, 0, {controllers::Condition::kHfop, controllers::Condition::kAlone});
+  Experiment skipped = run_experiment(skip, agents, 2, 0, {controllers::Condition::kHfop, controllers::Condition::kAlone});
+  EXPECT_EQ(everything.trials, 2 * skipped.trials);  // trials_per_condition = 2: one training, one analysed
+  std::erase_if(everything.records, [](const ChoiceRecord& r) { return r.training; });
+  ASSERT_FALSE(skipped.records.empty());
+  const Analysis a = analyse(everything.records, skip), b = analyse(skipped.records, skip);
+  EXPECT_EQ(a.summary.dump(), b.summary.dump());
+  EXPECT_EQ(b.summary["choices_recorded"]["HFOP"], 2 * 3);  // the protocol's count, training included
 }
 
 }  // namespace
