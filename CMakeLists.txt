@@ -28,6 +28,7 @@ target_include_directories(random123 SYSTEM INTERFACE ${RANDOM123_INCLUDE_DIR})
 
 option(DYADSIM_TESTS "Build the GoogleTest suite" ON)
 option(DYADSIM_BENCH "Build the Google Benchmark programs" ON)
+option(DYADSIM_MPI "Build the MPI path of dyadsim batch (OpenMPI, libopenmpi-dev)" ON)
 
 add_subdirectory(sim)
 add_subdirectory(controllers)

@@ -10,6 +10,7 @@ add_library(dyadsim_analysis
   experiment.cpp
   calibrate.cpp
   batch.cpp
+  regress.cpp
 )
 find_package(yaml-cpp REQUIRED)
 target_link_libraries(dyadsim_analysis PUBLIC dyadsim_scenarios nlohmann_json::nlohmann_json PRIVATE Boost::headers yaml-cpp)

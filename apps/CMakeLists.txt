@@ -10,7 +10,16 @@ add_executable(dyadsim
   cmd_calibrate.cpp
   cmd_batch.cpp
   cmd_sweep.cpp
+  cmd_merge.cpp
+  cmd_regress.cpp
+  batch_dir.cpp
+  mpi_world.cpp
   scenario_options.cpp
 )
 target_include_directories(dyadsim PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(dyadsim PRIVATE dyadsim_analysis dyadsim_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(DYADSIM_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_compile_definitions(dyadsim PRIVATE DYADSIM_WITH_MPI)
+  target_link_libraries(dyadsim PRIVATE MPI::MPI_CXX)
+endif()

@@ -1,39 +1,72 @@
 // dyadsim batch: N independent replications of the paper's experiment, resumable, and
 // their aggregate. Replication r draws every stream with r in its key, so results do not
-// depend on how many run at once or in which order, and a rerun after an interruption
-// skips what is done and ends with the same aggregate.
-#include <chrono>
-#include <cstdio>
-#include <fstream>
+// depend on how many run at once, in which order, in which process (--shard, mpirun) or
+// after how many interruptions: every way ends in the same aggregate, byte for byte.
 #include <iostream>
+#include <map>
 
-#include "analysis/batch.h"
-#include "analysis/experiment.h"
-#include "apps/atomic_file.h"
+#include "apps/batch_dir.h"
 #include "apps/commands.h"
+#include "apps/mpi_world.h"
 #include "apps/scenario_options.h"
 
 namespace dyadsim::apps {
 
 namespace {
 
-std::filesystem::path replication_dir(const std::filesystem::path& out, int r) {
-  char name[32];
-  std::snprintf(name, sizeof name, "rep_%04d", r);
-  return out / name;
+struct Options {
+  ScenarioOptions scenario;
+  BatchSpec spec;
+  bool no_fit = false;
+  int jobs = 0;  // 0: the cores, shared among the MPI ranks on this machine
+  std::string shard;
+  std::filesystem::path out = "out/batch";
+};
+
+void run_batch(const Options& o, const MpiWorld* mpi) {
+  const scenarios::Scenario sc = o.scenario.resolve();
+  BatchSpec spec = o.spec;
+  spec.robot_fit = !o.no_fit;
+  const Shard in_files = o.shard.empty() ? Shard{} : parse_shard(o.shard);
+  if (mpi && in_files.of > 1) throw std::invalid_argument("--shard " + o.shard + ": not under mpirun (ranks are the shards)");
+  const Shard mine = mpi ? Shard{mpi->rank(), mpi->size()} : in_files;
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, default_jobs() / local_ranks());
+
+  if (!mpi || mpi->rank() == 0) prepare_batch_dir(o.out, sc, spec, in_files);
+  if (mpi) mpi->barrier();  // the folder is checked and ready before any rank writes in it
+
+  int owned = 0;
+  for (int r = 0; r < spec.replications; ++r) owned += mine.owns(r);
+  std::string label = "dyadsim batch";
+  if (mine.of > 1) label += (mpi ? " rank " : " shard ") + std::to_string(mine.index) + "/" + std::to_string(mine.of);
+  nlohmann::ordered_json texts = nlohmann::ordered_json::array();  // [r, summary.json text] of mine
+  {
+    Progress progress(label, owned);
+    for (int r = 0; r < spec.replications; ++r) {
+      if (!mine.owns(r)) continue;
+      const std::optional<std::string> done = finished_replication(o.out, r);
+      texts.push_back({r, done ? *done : run_replication(o.out, sc, spec, r, jobs)});
+      progress.done(r, !done);
+    }
+  }
+  if (in_files.of > 1) {
+    std::cerr << label << ": " << owned << " replication(s) in " << o.out.string()
+              << "; when every shard is done: dyadsim merge --out DIR SHARD_DIR...\n";
+    return;
+  }
+  // Gathered (MPI) and reduced in replication order: the same as one process.
+  std::map<int, std::string> by_r;
+  for (const std::string& part : mpi ? mpi->gather(texts.dump()) : std::vector<std::string>{texts.dump()})
+    for (const auto& e : nlohmann::ordered_json::parse(part)) by_r[e[0].get<int>()] = e[1].get<std::string>();
+  if (mpi && mpi->rank() != 0) return;
+  std::vector<analysis::ReplicationResult> reps;
+  for (const auto& [r, text] : by_r) reps.push_back(parse_replication(text));
+  write_batch_aggregate(o.out, reps);
 }
 
 }  // namespace
 
 void add_batch_command(CLI::App& app) {
-  struct Options {
-    ScenarioOptions scenario;
-    int replications = 20;
-    int jobs = default_jobs();
-    bool scripted = false;
-    bool no_fit = false;
-    std::filesystem::path out = "out/batch";
-  };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "batch",
@@ -41,53 +74,25 @@ void add_batch_command(CLI::App& app) {
       "replication index) and aggregate them: DIR/rep_NNNN/{summary.json,choices.csv},\n"
       "DIR/aggregate.json (every summary figure's distribution; the fraction of replications\n"
       "reproducing each finding) and DIR/aggregate.md. Rerunning resumes: finished replications\n"
-      "are kept, partial ones redone.");
+      "are kept, partial ones redone, and a larger -n extends the batch. --shard i/N runs the\n"
+      "replications r with r % N == i (for job arrays; then dyadsim merge). Under mpirun, the\n"
+      "ranks share the replications the same way and rank 0 writes the aggregate.");
   o->scenario.add_to(*cmd);
-  cmd->add_option("--replications,-n", o->replications, "Replications")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--replications,-n", o->spec.replications, "Replications")->check(CLI::Range(1, 100000))->capture_default_str();
   add_jobs_option(*cmd, o->jobs);
+  cmd->add_option("--shard", o->shard, "i/N: run only the replications r with r % N == i (0 <= i < N)");
   cmd->add_flag("--no-robot-fit", o->no_fit, "Keep the scenario's robot start times");
-  cmd->add_flag("--scripted", o->scripted, "Scripted agents on every handle");
+  cmd->add_flag("--scripted", o->spec.scripted, "Scripted agents on every handle");
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->callback([o] {
-    const scenarios::Scenario sc = o->scenario.resolve();
-    std::filesystem::create_directories(o->out);
-    write_resolved_scenario(sc, o->out);
-    std::vector<analysis::ReplicationResult> reps;
-    const auto t0 = std::chrono::steady_clock::now();
-    int ran = 0;
-    for (int r = 0; r < o->replications; ++r) {
-      const auto dir = replication_dir(o->out, r);
-      analysis::ReplicationResult rep;
-      if (std::filesystem::exists(dir / "summary.json")) {
-        std::ifstream in(dir / "summary.json");
-        rep.summary = nlohmann::ordered_json::parse(in);  // done before: kept as it is
-      } else {
-        // Written in a partial folder, renamed when complete: a kill leaves no half result.
-        const auto partial = std::filesystem::path(dir.string() + ".partial");
-        std::filesystem::remove_all(partial);
-        std::filesystem::create_directories(partial);
-        const analysis::Reproduction run = analysis::reproduce(sc, o->scripted, o->jobs, !o->no_fit, r);
-        if (!run.experiment.diverged.empty())
-          std::cerr << "dyadsim batch: replication " << r << ": " << run.experiment.diverged.size()
-                    << " trial(s) diverged and were not scored (see its summary.json)\n";
-        write_file_atomic(partial / "choices.csv",
-                          [&](std::ostream& os) { analysis::write_choices_csv(run.experiment.records, run.analysis, os); });
-        write_file_atomic(partial / "summary.json", [&](std::ostream& os) { os << run.analysis.summary.dump(2) << '\n'; });
-        std::filesystem::rename(partial, dir);
-        rep.summary = run.analysis.summary;
-        ++ran;
-      }
-      rep.findings = analysis::check_findings(rep.summary);
-      reps.push_back(std::move(rep));
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::cerr << "dyadsim batch: " << r + 1 << "/" << o->replications << " done";
-      if (ran > 0) std::cerr << ", " << s / ran << " s per replication, ETA " << s / ran * (o->replications - r - 1) << " s";
-      std::cerr << '\n';
+    const std::unique_ptr<MpiWorld> mpi = MpiWorld::join();
+    if (!mpi) return run_batch(*o, nullptr);
+    try {
+      run_batch(*o, mpi.get());
+    } catch (const std::exception& e) {  // one rank's error must not leave the others waiting
+      std::cerr << "dyadsim batch (rank " << mpi->rank() << "): " << e.what() << '\n';
+      mpi->abort(2);
     }
-    const nlohmann::ordered_json agg = analysis::aggregate(reps);
-    write_file_atomic(o->out / "aggregate.json", [&](std::ostream& os) { os << agg.dump(2) << '\n'; });
-    write_file_atomic(o->out / "aggregate.md", [&](std::ostream& os) { analysis::write_aggregate_md(agg, os); });
-    analysis::write_aggregate_md(agg, std::cout);
   });
 }
 

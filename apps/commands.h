@@ -16,5 +16,7 @@ void add_render_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 void add_batch_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_merge_command(CLI::App& app);
+void add_regress_command(CLI::App& app);
 
 }  // namespace dyadsim::apps

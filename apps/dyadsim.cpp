@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   dyadsim::apps::add_calibrate_command(app);
   dyadsim::apps::add_batch_command(app);
   dyadsim::apps::add_sweep_command(app);
+  dyadsim::apps::add_merge_command(app);
+  dyadsim::apps::add_regress_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

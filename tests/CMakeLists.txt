@@ -21,8 +21,21 @@ add_executable(dyadsim_tests
   render_test.cpp
   calibrate_test.cpp
   batch_test.cpp
+  regress_test.cpp
 )
 target_include_directories(dyadsim_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dyadsim_tests PRIVATE DYADSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dyadsim_tests PRIVATE dyadsim_analysis dyadsim_render GTest::gtest_main GTest::gmock)
 gtest_discover_tests(dyadsim_tests DISCOVERY_TIMEOUT 60)
+
+# The command line's batch paths, end to end (tests/cli/batch_paths.sh).
+set(batch_modes jobs shards resume regress)
+if(DYADSIM_MPI)
+  find_program(MPIRUN mpirun REQUIRED)
+  list(APPEND batch_modes mpi)
+endif()
+foreach(mode IN LISTS batch_modes)
+  add_test(NAME cli.batch.${mode}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_paths.sh ${mode} $<TARGET_FILE:dyadsim>
+                   ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli-${mode})
+endforeach()

@@ -1,0 +1,78 @@
+// A batch folder: the replications of one scenario, each recorded atomically, and their
+// aggregate. Shared by `batch` (one process, a shard, or an MPI rank), `merge` and
+// `regress`, so that every way of running a batch ends in the same files, byte for byte.
+//
+//   DIR/scenario.resolved.yaml   the scenario, every value
+//   DIR/batch.json               how the replications were run (agents, robot fit, count)
+//   DIR/shard.json               only in a shard's folder: {"index": i, "of": N}
+//   DIR/rep_NNNN/                summary.json and choices.csv of replication NNNN
+//   DIR/aggregate.json, .md      the aggregate (not written by a shard)
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/batch.h"
+#include "scenarios/scenario.h"
+
+namespace dyadsim::apps {
+
+struct BatchSpec {
+  int replications = 20;
+  bool scripted = false;
+  bool robot_fit = true;
+};
+nlohmann::ordered_json batch_manifest(const BatchSpec& spec);  // batch.json
+
+// Which replications a worker runs: r with r % of == index. {0, 1}: all of them.
+struct Shard {
+  int index = 0, of = 1;
+  bool owns(int r) const { return r % of == index; }
+};
+// "i/N" with 0 <= i < N; throws std::invalid_argument naming the value.
+Shard parse_shard(const std::string& text);
+
+// Creates DIR or checks that it holds a batch of the same scenario and spec (a resumed run),
+// and writes its scenario.resolved.yaml, batch.json (and shard.json for a shard). Throws
+// std::invalid_argument naming what differs.
+void prepare_batch_dir(const std::filesystem::path& dir, const scenarios::Scenario& sc, const BatchSpec& spec,
+                       const Shard& shard);
+
+std::filesystem::path replication_dir(const std::filesystem::path& dir, int r);
+
+// Replication r's summary.json text, if it finished; a partial replication is not there.
+std::optional<std::string> finished_replication(const std::filesystem::path& dir, int r);
+
+// Runs replication r and records it in DIR/rep_NNNN (written aside and renamed: a kill
+// leaves nothing under the final name). Returns its summary.json text.
+std::string run_replication(const std::filesystem::path& dir, const scenarios::Scenario& sc, const BatchSpec& spec,
+                            int r, int jobs);
+
+// The same replication, kept in memory only (regress).
+std::string replication_summary(const scenarios::Scenario& sc, const BatchSpec& spec, int r, int jobs);
+
+// A finished replication's result from its summary.json text. Every path (fresh, resumed,
+// gathered over MPI, merged) goes through this text, so they aggregate identically.
+analysis::ReplicationResult parse_replication(const std::string& summary_text);
+
+// Writes DIR/aggregate.json and DIR/aggregate.md, and prints the .md.
+void write_batch_aggregate(const std::filesystem::path& dir, const std::vector<analysis::ReplicationResult>& reps);
+
+// Progress on stderr: one line rewritten in place on a terminal (done/total, rate, ETA),
+// a plain line per replication otherwise.
+class Progress {
+ public:
+  Progress(std::string what, int total);
+  void done(int r, bool ran);  // ran: computed now (false: found finished)
+  ~Progress();
+
+ private:
+  std::string what_;
+  int total_, finished_ = 0, ran_ = 0;
+  bool tty_;
+  double t0_;
+};
+
+}  // namespace dyadsim::apps

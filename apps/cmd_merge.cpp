@@ -1,0 +1,89 @@
+// dyadsim merge: the shards of a batch (dyadsim batch --shard i/N, e.g. a Slurm job array)
+// gathered into one batch folder, identical to what a single process writes.
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "apps/batch_dir.h"
+#include "apps/commands.h"
+
+namespace dyadsim::apps {
+
+namespace {
+
+std::string read_or_throw(const std::filesystem::path& p, const std::string& what) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::invalid_argument(p.parent_path().string() + " is not " + what + " (no " + p.filename().string() + ")");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct ShardDir {
+  std::filesystem::path dir;
+  Shard shard;
+};
+
+}  // namespace
+
+void add_merge_command(CLI::App& app) {
+  struct Options {
+    std::vector<std::filesystem::path> shards;
+    std::filesystem::path out;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "merge",
+      "Merge the folders of every shard of a batch (dyadsim batch --shard i/N) into one batch\n"
+      "folder: its replications and aggregate, byte-identical to a single-process batch.");
+  cmd->add_option("shards", o->shards, "The shards' folders")->required();
+  cmd->add_option("--out", o->out, "The merged batch folder")->required();
+  cmd->callback([o] {
+    const std::string yaml = read_or_throw(o->shards.front() / "scenario.resolved.yaml", "a batch folder");
+    const std::string batch = read_or_throw(o->shards.front() / "batch.json", "a batch folder");
+    std::map<int, ShardDir> by_index;
+    int of = 0;
+    for (const auto& d : o->shards) {
+      if (read_or_throw(d / "scenario.resolved.yaml", "a batch folder") != yaml)
+        throw std::invalid_argument(d.string() + ": another scenario than " + o->shards.front().string() + "'s");
+      if (read_or_throw(d / "batch.json", "a batch folder") != batch)
+        throw std::invalid_argument(d.string() + ": batch.json differs from " + o->shards.front().string() + "'s");
+      const auto s = nlohmann::ordered_json::parse(read_or_throw(d / "shard.json", "a shard's folder"));
+      const ShardDir sd{d, {s["index"].get<int>(), s["of"].get<int>()}};
+      if (of && sd.shard.of != of)
+        throw std::invalid_argument(d.string() + ": shard of " + std::to_string(sd.shard.of) + ", others of " + std::to_string(of));
+      of = sd.shard.of;
+      if (!by_index.emplace(sd.shard.index, sd).second)
+        throw std::invalid_argument(d.string() + ": shard " + std::to_string(sd.shard.index) + " given twice");
+    }
+    for (int i = 0; i < of; ++i)
+      if (!by_index.count(i))
+        throw std::invalid_argument("shard " + std::to_string(i) + "/" + std::to_string(of) + " is missing");
+
+    const scenarios::Scenario sc = scenarios::load_scenario_string(yaml, (o->shards.front() / "scenario.resolved.yaml").string());
+    const auto b = nlohmann::ordered_json::parse(batch);
+    const BatchSpec spec{b["replications"].get<int>(), b["agents"] == "scripted", b["robot_fit"].get<bool>()};
+    prepare_batch_dir(o->out, sc, spec, Shard{});
+    std::vector<analysis::ReplicationResult> reps;
+    for (int r = 0; r < spec.replications; ++r) {
+      const ShardDir& sd = by_index.at(r % of);
+      const std::optional<std::string> text = finished_replication(sd.dir, r);
+      if (!text)
+        throw std::invalid_argument("replication " + std::to_string(r) + " is not finished in " + sd.dir.string() +
+                                    ": rerun its dyadsim batch --shard " + std::to_string(sd.shard.index) + "/" +
+                                    std::to_string(of));
+      const auto from = replication_dir(sd.dir, r), to = replication_dir(o->out, r);
+      if (!std::filesystem::exists(to)) {  // copied aside, then renamed: a kill leaves no half copy
+        const auto partial = std::filesystem::path(to.string() + ".partial");
+        std::filesystem::remove_all(partial);
+        std::filesystem::copy(from, partial, std::filesystem::copy_options::recursive);
+        std::filesystem::rename(partial, to);
+      }
+      reps.push_back(parse_replication(*text));
+    }
+    write_batch_aggregate(o->out, reps);
+  });
+}
+
+}  // namespace dyadsim::apps

@@ -1,0 +1,93 @@
+// dyadsim regress: a fixed, seeded batch compared with a committed baseline, figure by
+// figure (analysis/regress.h). Exit code 0: the same; 1: changed; 2: could not run.
+#include <fstream>
+#include <iostream>
+
+#include "analysis/regress.h"
+#include "apps/atomic_file.h"
+#include "apps/batch_dir.h"
+#include "apps/commands.h"
+#include "apps/scenario_options.h"
+
+namespace dyadsim::apps {
+
+void add_regress_command(CLI::App& app) {
+  struct Options {
+    ScenarioOptions scenario;
+    std::filesystem::path baseline;
+    std::optional<int> replications;
+    int jobs = default_jobs();
+    bool update = false, tolerance = false, scripted = false, no_fit = false;
+    double alpha = 0.01;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "regress",
+      "Run a fixed, seeded batch and compare every summary figure of every replication with a\n"
+      "baseline: exactly (default; identical seeds give identical figures), or with --tolerance,\n"
+      "where a figure changed only if its distribution over the replications moved beyond the\n"
+      "seed-to-seed spread (Welch, Benjamini-Hochberg over the figures). --update writes the baseline.\n"
+      "Exit code 0: the same, 1: changed (the diff is printed), 2: could not run.");
+  o->scenario.add_to(*cmd);
+  cmd->add_option("--baseline", o->baseline, "Baseline file (JSON)")->required();
+  cmd->add_flag("--update", o->update, "Write the baseline from this run instead of comparing");
+  cmd->add_flag("--tolerance", o->tolerance, "Compare distributions over replications, not values");
+  cmd->add_option("--alpha", o->alpha, "Tolerance mode: family-wise false-alarm rate")->check(CLI::Range(1e-12, 0.5))->capture_default_str();
+  cmd->add_option("--replications,-n", o->replications, "Replications (default: the baseline's; 8 for a new one)")->check(CLI::Range(1, 100000));
+  add_jobs_option(*cmd, o->jobs);
+  cmd->add_flag("--scripted", o->scripted, "Scripted agents on every handle");
+  cmd->add_flag("--no-robot-fit", o->no_fit, "Keep the scenario's robot start times");
+  cmd->callback([o] {
+    const scenarios::Scenario sc = o->scenario.resolve();
+    BatchSpec spec{.replications = o->replications.value_or(8), .scripted = o->scripted, .robot_fit = !o->no_fit};
+    nlohmann::ordered_json baseline;
+    if (!o->update) {
+      std::ifstream in(o->baseline);
+      if (!in) throw std::invalid_argument("--baseline " + o->baseline.string() + ": cannot read it (create it with --update)");
+      try {
+        baseline = nlohmann::ordered_json::parse(in);
+      } catch (const nlohmann::json::exception& e) {
+        throw std::invalid_argument("--baseline " + o->baseline.string() + ": " + e.what());
+      }
+      const int n = baseline.value("batch", nlohmann::ordered_json::object()).value("replications", 0);
+      if (!o->replications) spec.replications = n;
+      if (spec.replications < 1) throw std::invalid_argument("--baseline " + o->baseline.string() + ": no batch.replications");
+      if (!o->tolerance && spec.replications != n)
+        throw std::invalid_argument("--replications " + std::to_string(spec.replications) + ": the baseline has " +
+                                    std::to_string(n) + "; an exact comparison needs the same replications");
+    }
+
+    std::vector<nlohmann::ordered_json> summaries;
+    {
+      Progress progress("dyadsim regress", spec.replications);
+      for (int r = 0; r < spec.replications; ++r) {
+        summaries.push_back(parse_replication(replication_summary(sc, spec, r, o->jobs)).summary);
+        progress.done(r, true);
+      }
+    }
+    const analysis::FigureTable now = analysis::figure_table(summaries);
+    const std::string yaml = scenarios::to_yaml(sc);
+    if (o->update) {
+      const auto b = analysis::make_baseline(yaml, batch_manifest(spec), now);
+      write_file_atomic(o->baseline, [&](std::ostream& os) { analysis::write_baseline(b, os); });
+      std::cout << "dyadsim regress: wrote " << o->baseline.string() << ": " << now.size() << " figures × "
+                << spec.replications << " replications\n";
+      return;
+    }
+    if (baseline.value("batch", nlohmann::ordered_json::object()) != batch_manifest(spec) && !o->tolerance)
+      std::cout << "note: the baseline was run with " << baseline["batch"].dump() << ", this run with "
+                << batch_manifest(spec).dump() << "\n";
+    const auto keys = analysis::differing_keys(baseline.value("scenario", ""), yaml);
+    if (!keys.empty()) {
+      std::cout << "note: the scenario differs from the baseline's in " << keys.size() << " key(s):\n";
+      for (const std::string& k : keys) std::cout << "  " << k << '\n';
+    }
+    const analysis::FigureTable old = analysis::baseline_figures(baseline);
+    const analysis::Comparison c =
+        o->tolerance ? analysis::compare_tolerance(old, now, o->alpha) : analysis::compare_exact(old, now);
+    analysis::write_comparison(c, std::cout);
+    if (!c.same()) throw CLI::RuntimeError(1);
+  });
+}
+
+}  // namespace dyadsim::apps

@@ -1,0 +1,52 @@
+#!/bin/sh
+# Every way of running a batch ends in the same files, byte for byte: one process with 1 or
+# 2 jobs, 3 shards merged, 2 MPI ranks, and a run killed with -9 then resumed. Also the
+# exit codes of dyadsim regress. Usage: batch_paths.sh MODE DYADSIM SCENARIO WORKDIR
+set -eu
+mode=$1 dyadsim=$2 scenario=$3 work=$4
+n=6
+rm -rf "$work" && mkdir -p "$work"
+run() { "$dyadsim" "$@" > /dev/null 2>> "$work/stderr.log"; }
+reference() { run batch --scenario "$scenario" -n $n --jobs 2 --out "$work/reference"; }
+same() { diff -r "$work/reference" "$1" && echo "$mode: identical to the single-process batch"; }
+
+case $mode in
+jobs)
+  reference
+  run batch --scenario "$scenario" -n $n --jobs 1 --out "$work/one-job"
+  same "$work/one-job" ;;
+shards)
+  reference
+  for i in 0 1 2; do run batch --scenario "$scenario" -n $n --shard $i/3 --out "$work/shard$i"; done
+  test ! -e "$work/shard0/aggregate.json"  # a shard writes no aggregate
+  if run merge --out "$work/bad" "$work/shard0" "$work/shard2"; then echo "merge without shard 1 succeeded"; exit 1; fi
+  run merge --out "$work/merged" "$work/shard0" "$work/shard1" "$work/shard2"
+  same "$work/merged" ;;
+mpi)
+  reference
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1  # CI runs as root
+  mpirun -np 2 "$dyadsim" batch --scenario "$scenario" -n $n --out "$work/mpi" > /dev/null 2>> "$work/stderr.log"
+  same "$work/mpi" ;;
+resume)
+  reference
+  "$dyadsim" batch --scenario "$scenario" -n $n --jobs 1 --out "$work/killed" > /dev/null 2>&1 &
+  pid=$!
+  i=0
+  while [ ! -d "$work/killed/rep_0001" ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+  kill -9 $pid
+  wait $pid || true
+  test ! -e "$work/killed/aggregate.json"  # it was killed before the end
+  run batch --scenario "$scenario" -n $n --jobs 1 --out "$work/killed"
+  same "$work/killed"
+  # A batch folder refuses another scenario's replications.
+  if run batch --scenario "$scenario" --seed 99 -n $n --out "$work/killed"; then echo "mixed two scenarios"; exit 1; fi ;;
+regress)
+  run regress --scenario "$scenario" -n 3 --baseline "$work/baseline.json" --update
+  run regress --scenario "$scenario" --baseline "$work/baseline.json"                     # same: 0
+  rc=0; run regress --scenario "$scenario" --baseline "$work/baseline.json" --set robot.force_threshold_N=1.5 || rc=$?
+  test $rc = 1                                                                           # changed: 1
+  rc=0; run regress --scenario "$scenario" --baseline "$work/missing.json" || rc=$?
+  test $rc = 2                                                                           # could not run: 2
+  echo "regress: exit codes 0 / 1 / 2" ;;
+*) echo "unknown mode $mode"; exit 2 ;;
+esac
