@@ -53,7 +53,9 @@ RobotFit fit_robot_start(const std::vector<ChoiceRecord>& records, const scenari
       leaders.push_back(r.start_time[r.leader]);
   RobotFit f;
   f.n = static_cast<int>(leaders.size());
-  if (f.n < 2) throw std::invalid_argument("robot fit: fewer than 2 HFOP leaders with a start time");
+  if (f.n < 2)
+    throw std::invalid_argument("robot fit: " + std::to_string(f.n) +
+                                " HFOP leader(s) with a start time, 2 needed: more dyads or choices, or --no-robot-fit");
   const Summary s = summarize(leaders);
   f.leader_mean_s = s.mean;
   f.leader_sd_s = s.sd;

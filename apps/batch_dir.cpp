@@ -12,6 +12,7 @@
 #include "analysis/experiment.h"
 #include "apps/atomic_file.h"
 #include "apps/scenario_options.h"
+#include "sim/parallel.h"
 
 namespace dyadsim::apps {
 
@@ -29,6 +30,15 @@ std::optional<std::string> read_text(const std::filesystem::path& p) {
 
 double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// An error names its replication: the others are recorded, and a rerun retries this one.
+analysis::Reproduction reproduce_replication(const scenarios::Scenario& sc, const BatchSpec& spec, int r, int jobs) {
+  try {
+    return analysis::reproduce(sc, spec.scripted, jobs, spec.robot_fit, r);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("replication " + std::to_string(r) + ": " + e.what());
+  }
 }
 
 }  // namespace
@@ -85,7 +95,7 @@ std::optional<std::string> finished_replication(const std::filesystem::path& dir
 }
 
 std::string replication_summary(const scenarios::Scenario& sc, const BatchSpec& spec, int r, int jobs) {
-  return analysis::reproduce(sc, spec.scripted, jobs, spec.robot_fit, r).analysis.summary.dump(2) + '\n';
+  return reproduce_replication(sc, spec, r, jobs).analysis.summary.dump(2) + '\n';
 }
 
 std::string run_replication(const std::filesystem::path& dir, const scenarios::Scenario& sc, const BatchSpec& spec,
@@ -94,7 +104,7 @@ std::string run_replication(const std::filesystem::path& dir, const scenarios::S
   const auto partial = std::filesystem::path(final_dir.string() + ".partial");
   std::filesystem::remove_all(partial);  // what an interrupted run left: redone
   std::filesystem::create_directories(partial);
-  const analysis::Reproduction run = analysis::reproduce(sc, spec.scripted, jobs, spec.robot_fit, r);
+  const analysis::Reproduction run = reproduce_replication(sc, spec, r, jobs);
   if (!run.experiment.diverged.empty())
     std::cerr << "dyadsim batch: replication " << r << ": " << run.experiment.diverged.size()
               << " trial(s) diverged and were not scored (listed in its summary.json)\n";
@@ -124,6 +134,7 @@ Progress::Progress(std::string what, int total)
     : what_(std::move(what)), total_(total), tty_(isatty(STDERR_FILENO) != 0), t0_(now_s()) {}
 
 void Progress::done(int r, bool ran) {
+  const std::lock_guard lock(mutex_);
   ++finished_;
   ran_ += ran;
   const double elapsed = now_s() - t0_;
@@ -134,6 +145,17 @@ void Progress::done(int r, bool ran) {
                        elapsed / ran_ * (total_ - finished_));
   if (tty_) std::cerr << '\r' << line << "\033[K" << std::flush;
   else std::cerr << line << " (replication " << r << (ran ? "" : ", found finished") << ")\n";
+}
+
+std::vector<std::string> run_replications(const std::vector<int>& rs, int jobs, Progress& progress,
+                                          const std::function<std::string(int r, int trial_jobs)>& run) {
+  std::vector<std::string> out(rs.size());
+  const int at_once = std::max(1, std::min(jobs, static_cast<int>(rs.size())));
+  sim::parallel_for(rs.size(), at_once, [&](size_t i) {
+    out[i] = run(rs[i], std::max(1, jobs / at_once));
+    progress.done(rs[i], true);
+  });
+  return out;
 }
 
 Progress::~Progress() {

@@ -10,6 +10,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -61,7 +63,7 @@ analysis::ReplicationResult parse_replication(const std::string& summary_text);
 void write_batch_aggregate(const std::filesystem::path& dir, const std::vector<analysis::ReplicationResult>& reps);
 
 // Progress on stderr: one line rewritten in place on a terminal (done/total, rate, ETA),
-// a plain line per replication otherwise.
+// a plain line per replication otherwise. Thread-safe.
 class Progress {
  public:
   Progress(std::string what, int total);
@@ -69,10 +71,18 @@ class Progress {
   ~Progress();
 
  private:
+  std::mutex mutex_;
   std::string what_;
   int total_, finished_ = 0, ran_ = 0;
   bool tty_;
   double t0_;
 };
+
+// Runs run(r, trial_jobs) for each r of `rs`, whole replications `jobs` at a time (each
+// with jobs / replications-at-once trials at a time), and returns their results in the
+// order of `rs`. Replications are the unit of parallel work: they are independent and
+// equal in cost, so two jobs keep two cores busy to the end.
+std::vector<std::string> run_replications(const std::vector<int>& rs, int jobs, Progress& progress,
+                                          const std::function<std::string(int r, int trial_jobs)>& run);
 
 }  // namespace dyadsim::apps

@@ -42,12 +42,19 @@ void run_batch(const Options& o, const MpiWorld* mpi) {
   nlohmann::ordered_json texts = nlohmann::ordered_json::array();  // [r, summary.json text] of mine
   {
     Progress progress(label, owned);
+    std::vector<int> pending;
     for (int r = 0; r < spec.replications; ++r) {
       if (!mine.owns(r)) continue;
-      const std::optional<std::string> done = finished_replication(o.out, r);
-      texts.push_back({r, done ? *done : run_replication(o.out, sc, spec, r, jobs)});
-      progress.done(r, !done);
+      if (const std::optional<std::string> done = finished_replication(o.out, r)) {
+        texts.push_back({r, *done});
+        progress.done(r, false);
+      } else {
+        pending.push_back(r);
+      }
     }
+    const std::vector<std::string> ran = run_replications(
+        pending, jobs, progress, [&](int r, int trial_jobs) { return run_replication(o.out, sc, spec, r, trial_jobs); });
+    for (size_t i = 0; i < pending.size(); ++i) texts.push_back({pending[i], ran[i]});
   }
   if (in_files.of > 1) {
     std::cerr << label << ": " << owned << " replication(s) in " << o.out.string()

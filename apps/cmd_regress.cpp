@@ -2,6 +2,7 @@
 // figure (analysis/regress.h). Exit code 0: the same; 1: changed; 2: could not run.
 #include <fstream>
 #include <iostream>
+#include <numeric>
 
 #include "analysis/regress.h"
 #include "apps/atomic_file.h"
@@ -57,14 +58,16 @@ void add_regress_command(CLI::App& app) {
                                     std::to_string(n) + "; an exact comparison needs the same replications");
     }
 
-    std::vector<nlohmann::ordered_json> summaries;
+    std::vector<int> rs(spec.replications);
+    std::iota(rs.begin(), rs.end(), 0);
+    std::vector<std::string> texts;
     {
       Progress progress("dyadsim regress", spec.replications);
-      for (int r = 0; r < spec.replications; ++r) {
-        summaries.push_back(parse_replication(replication_summary(sc, spec, r, o->jobs)).summary);
-        progress.done(r, true);
-      }
+      texts = run_replications(rs, o->jobs, progress,
+                               [&](int r, int trial_jobs) { return replication_summary(sc, spec, r, trial_jobs); });
     }
+    std::vector<nlohmann::ordered_json> summaries;
+    for (const std::string& t : texts) summaries.push_back(parse_replication(t).summary);
     const analysis::FigureTable now = analysis::figure_table(summaries);
     const std::string yaml = scenarios::to_yaml(sc);
     if (o->update) {

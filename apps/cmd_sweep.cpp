@@ -2,6 +2,7 @@
 // power of each of the paper's comparisons at the protocol's sample size (the fraction of
 // replications in which it is reproduced). A grid over robot.* keys only runs the human
 // trials (HFOP, ALONE) once per replication and reuses them in every cell.
+#include <atomic>
 #include <charconv>
 #include <cstdio>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
 #include "apps/scenario_options.h"
+#include "sim/parallel.h"
 
 namespace dyadsim::apps {
 
@@ -94,18 +96,25 @@ void add_sweep_command(CLI::App& app) {
     bool robot_only = true;
     for (const Axis& a : axes) robot_only = robot_only && a.key.rfind("robot.", 0) == 0;
 
-    std::vector<std::vector<analysis::ReplicationResult>> results(cells.size());
-    for (int r = 0; r < o->replications; ++r) {
+    // Replications are the unit of parallel work (as in dyadsim batch); each fills its
+    // own slot in every cell, so the result is the same for any --jobs.
+    std::vector<std::vector<analysis::ReplicationResult>> results(cells.size(),
+                                                                  std::vector<analysis::ReplicationResult>(o->replications));
+    const int at_once = std::min(o->jobs, o->replications), trial_jobs = std::max(1, o->jobs / at_once);
+    std::atomic<int> finished{0};
+    sim::parallel_for(o->replications, at_once, [&](size_t r) {
+      const int rep = static_cast<int>(r);
       std::optional<analysis::HumanPhase> shared;
-      if (robot_only) shared = analysis::human_phase(base, false, o->jobs, true, r);
+      if (robot_only) shared = analysis::human_phase(base, false, trial_jobs, true, rep);
       for (size_t c = 0; c < cells.size(); ++c) {
-        const analysis::Reproduction run = shared ? analysis::complete(*shared, scenarios[c], o->jobs)
-                                                  : analysis::reproduce(scenarios[c], false, o->jobs, true, r);
-        results[c].push_back({run.analysis.summary, run.findings});
+        const analysis::Reproduction run = shared ? analysis::complete(*shared, scenarios[c], trial_jobs)
+                                                  : analysis::reproduce(scenarios[c], false, trial_jobs, true, rep);
+        results[c][r] = {run.analysis.summary, run.findings};
       }
-      std::cerr << "dyadsim sweep: replication " << r + 1 << "/" << o->replications << " of " << cells.size()
-                << " cells done" << (robot_only ? " (human trials shared across cells)" : "") << '\n';
-    }
+      std::cerr << "dyadsim sweep: replication " + std::to_string(r) + " of all " + std::to_string(cells.size()) +
+                       " cells done (" + std::to_string(++finished) + "/" + std::to_string(o->replications) + ")" +
+                       (robot_only ? ", human trials shared across cells\n" : "\n");
+    });
 
     std::filesystem::create_directories(o->out);
     write_resolved_scenario(base, o->out);

@@ -4,16 +4,13 @@
 // trial draws only from its own random streams, so the output is identical for any jobs.
 #pragma once
 
-#include <atomic>
-#include <exception>
 #include <functional>
-#include <mutex>
 #include <optional>
-#include <thread>
 #include <vector>
 
 #include "scenarios/scenario.h"
 #include "scenarios/trial.h"
+#include "sim/parallel.h"
 
 namespace dyadsim::scenarios {
 
@@ -22,23 +19,8 @@ std::vector<Result> run_trials(const Scenario& sc, const std::vector<TrialSpec>&
                                const TrialOptions& options, int jobs,
                                const std::function<Result(const TrialLog&)>& consume) {
   std::vector<std::optional<Result>> out(trials.size());
-  std::vector<std::exception_ptr> errors(trials.size());
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (size_t i = next++; i < trials.size(); i = next++) {
-      try {
-        out[i].emplace(consume(run_trial(sc, trials[i], agents, options)));
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < std::max(1, jobs); ++j) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);  // the first failing trial, in list order
+  sim::parallel_for(trials.size(), jobs,
+                    [&](size_t i) { out[i].emplace(consume(run_trial(sc, trials[i], agents, options))); });
   std::vector<Result> results;
   results.reserve(out.size());
   for (auto& r : out) results.push_back(std::move(*r));

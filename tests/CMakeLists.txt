@@ -29,7 +29,7 @@ target_link_libraries(dyadsim_tests PRIVATE dyadsim_analysis dyadsim_render GTes
 gtest_discover_tests(dyadsim_tests DISCOVERY_TIMEOUT 60)
 
 # The command line's batch paths, end to end (tests/cli/batch_paths.sh).
-set(batch_modes jobs shards resume regress)
+set(batch_modes jobs shards resume sweep regress)
 if(DYADSIM_MPI)
   find_program(MPIRUN mpirun REQUIRED)
   list(APPEND batch_modes mpi)

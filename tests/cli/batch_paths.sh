@@ -1,7 +1,7 @@
 #!/bin/sh
 # Every way of running a batch ends in the same files, byte for byte: one process with 1 or
-# 2 jobs, 3 shards merged, 2 MPI ranks, and a run killed with -9 then resumed. Also the
-# exit codes of dyadsim regress. Usage: batch_paths.sh MODE DYADSIM SCENARIO WORKDIR
+# 2 jobs, 3 shards merged, 2 MPI ranks, and a run killed with -9 then resumed; a sweep
+# with 1 or 2 jobs. Also the exit codes of dyadsim regress. Usage: batch_paths.sh MODE DYADSIM SCENARIO WORKDIR
 set -eu
 mode=$1 dyadsim=$2 scenario=$3 work=$4
 n=6
@@ -40,6 +40,11 @@ resume)
   same "$work/killed"
   # A batch folder refuses another scenario's replications.
   if run batch --scenario "$scenario" --seed 99 -n $n --out "$work/killed"; then echo "mixed two scenarios"; exit 1; fi ;;
+sweep)
+  for j in 1 2; do
+    run sweep --scenario "$scenario" --grid robot.force_threshold_N=0.5,0.9 --grid humans.start_mean.mean=0.6,0.7 -n 3 --jobs $j --out "$work/jobs$j"
+  done
+  diff -r "$work/jobs1" "$work/jobs2" && echo "sweep: identical for 1 and 2 jobs" ;;
 regress)
   run regress --scenario "$scenario" -n 3 --baseline "$work/baseline.json" --update
   run regress --scenario "$scenario" --baseline "$work/baseline.json"                     # same: 0
