@@ -13,6 +13,16 @@ constexpr double kChoiceLead = 1.0;       // s: the CHOICE starts 1 s before the
 constexpr double kCorrectionLeak = 1.0;   // 1/s: the visual correction forgets slowly
 constexpr double kForkRescan = 0.1;       // s: how often to look for a fork when none is visible
 constexpr double kWanderTime = 0.3;       // s: correlation time of the intent's wander
+// Touch adapts: a steady force fades from perception (slowly adapting afferents still
+// decay over a fraction of a second), so a partner's initiative is felt as a change of the
+// handle force against its recent level, not against its level at the CHOICE start. This
+// keeps the partners' slow tug of BODY tracking from reading as an initiative.
+constexpr double kForceAdaptation = 0.5;  // s: time constant of that recent level
+// Under conflict, "the cursor comes its way" is judged on the seen cursor's speed over the
+// last kMotionWindow: more than kComingSpeed toward its side (a fifth of the fork's peak
+// opening speed, 1.875·25 mm / 0.5 s) counts as the partner giving way.
+constexpr double kMotionWindow = 0.05;    // s
+constexpr double kComingSpeed = 0.02;     // m/s
 
 double branch(const PathSample& p, int side) { return !p.forked ? p.centre : (side < 0 ? p.left : p.right); }
 
@@ -23,6 +33,7 @@ Human::Human(const HumanTraits& traits, const HumanContext& ctx, sim::Stream rng
       ctx_(ctx),
       rng_(rng),
       seen_cursor_(traits.visual_delay, ctx.dt),
+      seen_cursor_before_(traits.visual_delay + kMotionWindow, ctx.dt),
       felt_force_(traits.haptic_delay, ctx.dt) {}
 
 std::string_view Human::mode() const {
@@ -55,6 +66,7 @@ double Human::act(const Observation& obs) {
   const double t = obs.time, dt = ctx_.dt;
   const Screen& screen = *obs.screen;
   const double cursor = seen_cursor_.push(obs.cursor);
+  const double cursor_before = seen_cursor_before_.push(obs.cursor);  // the same, kMotionWindow earlier
   const double felt = felt_force_.push(obs.handle_force);
 
   switch (state_) {
@@ -66,7 +78,7 @@ double Human::act(const Observation& obs) {
       }
       if (fork_ > t && t >= fork_ - kChoiceLead) {
         cursor_at_start_ = cursor;
-        felt_at_start_ = felt;
+        felt_level_ = felt;
         const double draw = std::max(0.05, rng_.normal(traits_.start_mean, traits_.start_sd));
         start_time_ = fork_ - kChoiceLead + draw;
         const Side told = screen.highlight(fork_ + 0.2);
@@ -77,16 +89,34 @@ double Human::act(const Observation& obs) {
       break;
     }
     case State::kWaiting: {
-      // Partner initiative, seen on the cursor or felt through the handle.
+      // Partner initiative, seen on the cursor or felt through the handle: its side.
       const double moved = cursor - cursor_at_start_;
+      int partner = 0;
+      bool partner_seen = false;
+      std::string_view how;
       if (!ctx_.told_alone && std::abs(moved) > traits_.detect_fraction * ctx_.x_max) {
-        move_to(moved > 0 ? 1 : -1, t, obs.hand_position, traits_.movement_time);
-        set_state(State::kFollowing, "partner initiative seen");
-      } else if (!ctx_.told_alone && std::abs(felt - felt_at_start_) > traits_.detect_force) {
+        partner = moved > 0 ? 1 : -1;
+        partner_seen = true;
+        how = "partner initiative seen";
+      } else if (!ctx_.told_alone && std::abs(felt - felt_level_) > traits_.detect_force) {
         // A pull by the partner shows as a change of the force it holds the handle with.
-        move_to(felt > felt_at_start_ ? -1 : 1, t, obs.hand_position, traits_.movement_time);
-        set_state(State::kFollowing, "partner initiative felt");
-      } else if (t >= start_time_) {
+        partner = felt > felt_level_ ? -1 : 1;
+        how = "partner initiative felt";
+      }
+      felt_level_ += dt / kForceAdaptation * (felt - felt_level_);
+      if (partner != 0 && (side_ == 0 || partner == side_)) {
+        // The partner goes where it would go, or it has no information: it joins the
+        // movement under way with a quick catch-up reach.
+        move_to(partner, t, obs.hand_position, traits_.follow_time);
+        set_state(State::kFollowing, how);
+      } else if (partner_seen) {
+        // The cursor goes against what its screen shows: it insists on its side at once.
+        // The conflict is settled by the yield rule below, not by who saw whom. A push
+        // only felt against its side is not acted upon (force alone is ambiguous: its own
+        // intent's wander changes it too); its impedance resists it meanwhile.
+        move_to(side_, t, obs.hand_position, traits_.movement_time);
+        set_state(State::kLeading, "partner initiative seen against own side: insists");
+      } else if (t >= start_time_) {  // (also when a push was felt against its side)
         const bool informed = side_ != 0;
         move_to(informed ? side_ : (rng_.bernoulli(0.5) ? 1 : -1), t, obs.hand_position, traits_.movement_time);
         set_state(State::kLeading, informed ? "start time" : "no information: own choice");
@@ -97,10 +127,12 @@ double Human::act(const Observation& obs) {
     case State::kFollowing: {
       // Conflict: the cursor does not come its way although it keeps pushing hard toward
       // its side: it gives way (once, and then it is done negotiating).
-      const bool stuck = (cursor - cursor_at_start_) * side_ < traits_.detect_fraction * ctx_.x_max;
+      const bool arrived = (cursor - cursor_at_start_) * side_ >= traits_.detect_fraction * ctx_.x_max;
+      const bool coming = (cursor - cursor_before) * side_ > kComingSpeed * kMotionWindow;
+      const bool stuck = !arrived && !coming;
       yield_timer_ = stuck && felt * side_ > traits_.yield_force ? yield_timer_ + dt : 0.0;
       if (yield_timer_ >= traits_.yield_time) {
-        move_to(-side_, t, obs.hand_position, traits_.movement_time);
+        move_to(-side_, t, obs.hand_position, traits_.follow_time);
         set_state(State::kDone, "yielded under force");
       }
       [[fallthrough]];

@@ -13,7 +13,10 @@
 //   CHOICE: an initiative process. The subject draws a start time from its own normal
 //   distribution (relative to the CHOICE start, the fork − 1 s). If it sees (cursor) or
 //   feels (force) the partner initiate first, it follows; otherwise, at its start time,
-//   it leads toward its side with a minimum-jerk movement (Flash & Hogan 1985). Without
+//   it leads toward its side with a minimum-jerk movement (Flash & Hogan 1985). A
+//   follower joins with a quicker catch-up reach (follow_time). If the
+//   partner initiates toward the other side than its own highlight, it insists: it leads
+//   toward its side at once, and the yield rule settles the conflict. Without
 //   information (ONE) it waits longer for the partner, then picks a side. Under conflict
 //   it persists, or yields when the force it must push with stays above its yield force
 //   for its yield time (its assertiveness). Subjects told they are ALONE do not wait.
@@ -44,14 +47,17 @@ struct HumanTraits {
                                  // correlation), which the visual feedback corrects
   double lead = 0.15;            // s, [0, 0.5]: how far ahead on the path the hand aims
   double feedback_gain = 2.0;    // 1/s, [0, 10]: correction of the seen tracking error
-  double start_mean = 0.64;      // s, [0.2, 1.5]: initiative start, from the CHOICE start (calibrated)
+  double start_mean = 0.80;      // s, [0.2, 1.5]: initiative start, from the CHOICE start (calibrated)
   double start_sd = 0.12;        // s, [0.01, 0.5]
   double movement_time = 0.65;   // s, [0.2, 1.5]: minimum-jerk reach to a branch
   double detect_fraction = 0.2;  // [0.05, 0.9]: partner initiative seen as cursor travel / X_MAX (calibrated)
-  double detect_force = 0.35;    // N, [0.05, 3]: partner initiative felt: change of the handle force (calibrated)
+  double detect_force = 0.6;     // N, [0.05, 3]: partner initiative felt: change of the handle force (calibrated)
   double uninformed_wait = 0.35; // s, [0, 1.5]: extra wait for the partner without information
   double yield_force = 1.0;      // N, [0.1, 5]: conflict: effort that makes it give way...
   double yield_time = 0.3;       // s, [0.02, 1]: ...when sustained this long
+  double follow_time = 0.25;     // s, [0.1, 1.5]: minimum-jerk catch-up when joining the partner's
+                                 // movement (or giving way to it): a correction toward a
+                                 // target already under way, shorter than a planned reach
 };
 
 struct HumanContext {
@@ -83,14 +89,14 @@ class Human : public Agent {
   HumanTraits traits_;
   HumanContext ctx_;
   sim::Stream rng_;
-  DelayLine seen_cursor_, felt_force_;
+  DelayLine seen_cursor_, seen_cursor_before_, felt_force_;
   State state_ = State::kTrack;
   std::string_view cause_;
   // The current choice.
   double fork_ = 0.0;             // s, fork row time
   double start_time_ = 0.0;       // s, own initiative time (absolute)
   double cursor_at_start_ = 0.0;  // m, seen cursor at the CHOICE start
-  double felt_at_start_ = 0.0;    // N, felt force at the CHOICE start
+  double felt_level_ = 0.0;       // N, the recent level of the felt force (adapted to)
   int side_ = 0;                  // −1, +1 once committed
   std::optional<controllers::MinJerk> reach_;
   double yield_timer_ = 0.0;      // s above the yield force

@@ -5,7 +5,10 @@
 
 #include "tests/scenario_fixture.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "agents/delay_line.h"
 #include "agents/population.h"
@@ -68,6 +71,104 @@ TEST(Population, BadTraitsAreRejectedByKey) {
   p = {};
   p["yield_time"].sd = -1.0;
   EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+// A screen of its own for one subject: a straight centre line that forks at kFork into
+// branches at ∓x_max (opening over 0.5 s), highlighting `told` while forked.
+constexpr double kFork = 2.0;  // s
+class ForkScreen : public Screen {
+ public:
+  explicit ForkScreen(Side told) : told_(told) {}
+  void set_now(double t) { now_ = t; }
+  double now() const override { return now_; }
+  double preview_horizon() const override { return 4.3; }
+  PathSample path(double t) const override {
+    t = std::min(t, now_ + preview_horizon());
+    if (t < kFork || t > kFork + 3.0) return {};
+    const double u = std::clamp((t - kFork) / 0.5, 0.0, 1.0), x = 0.025 * u * u * u * (10 - 15 * u + 6 * u * u);
+    return {.centre = 0.0, .left = -x, .right = x, .forked = true};
+  }
+  Side highlight(double t) const override { return path(t).forked ? told_ : Side::kNone; }
+
+ private:
+  Side told_;
+  double now_ = 0.0;
+};
+
+// Runs one subject for `ticks` on a still handle, the cursor and the handle force given as
+// functions of time; returns its force at every tick and its mode at the end.
+struct SubjectRun {
+  std::vector<double> force;
+  std::vector<std::string> modes;  // at every tick
+  std::string mode;
+};
+template <class Cursor, class Felt>
+SubjectRun run_subject(const HumanTraits& traits, Side told, int ticks, Cursor cursor, Felt felt) {
+  Human h(traits, HumanContext{.dt = kDt}, sim::Stream({.seed = 7, .purpose = sim::StreamPurpose::kTest}));
+  ForkScreen screen(told);
+  SubjectRun r;
+  for (int k = 1; k <= ticks; ++k) {
+    const double t = k * kDt;
+    screen.set_now(t);
+    r.force.push_back(h.act({.time = t, .cursor = cursor(t), .handle_force = felt(t), .screen = &screen}));
+    r.modes.emplace_back(h.mode());
+  }
+  r.mode = std::string(h.mode());
+  return r;
+}
+
+// The first tick at which two runs differ (bitwise in force, or in mode), or -1.
+int first_difference(const SubjectRun& a, const SubjectRun& b) {
+  for (size_t k = 0; k < a.force.size(); ++k)
+    if (a.force[k] != b.force[k] || a.modes[k] != b.modes[k]) return static_cast<int>(k) + 1;
+  return -1;
+}
+
+TEST(Human, SeesTheCursorExactlyOneVisualDelayLate) {
+  HumanTraits tr;
+  tr.visual_delay = 0.12;
+  const int step = 500;  // the cursor jumps 5 mm at tick 500 (BODY: the visual correction sees it)
+  auto still = [](double) { return 0.0; };
+  const SubjectRun a = run_subject(tr, Side::kNone, 1000, still, still);
+  const SubjectRun b = run_subject(tr, Side::kNone, 1000, [&](double t) { return t >= step * kDt - 1e-9 ? 0.005 : 0.0; }, still);
+  EXPECT_EQ(first_difference(a, b), step + 120);
+}
+
+TEST(Human, FeelsTheHandleForceExactlyOneHapticDelayLate) {
+  // Waiting at a choice without information, the subject follows a push it feels: the
+  // push at tick 1500 changes what it does exactly one haptic delay later, not before.
+  HumanTraits tr;
+  tr.haptic_delay = 0.07;
+  tr.start_mean = 1.4;  // its own start is long after the push
+  tr.start_sd = 0.01;
+  const int push = 1500;
+  auto still = [](double) { return 0.0; };
+  const SubjectRun a = run_subject(tr, Side::kNone, 2000, still, still);
+  const SubjectRun b = run_subject(tr, Side::kNone, 2000, still, [&](double t) { return t >= push * kDt - 1e-9 ? -2.0 : 0.0; });
+  EXPECT_EQ(first_difference(a, b), push + 70);
+  EXPECT_EQ(b.mode, "following");
+  EXPECT_EQ(a.mode, "waiting");
+}
+
+TEST(Human, JoinsAPartnerGoingItsWayAndInsistsAgainstOneGoingTheOtherWay) {
+  // Told "right", waiting at a choice (its own start long after): the seen cursor leaves
+  // for one side at t = 1.5 s.
+  HumanTraits tr;
+  tr.start_mean = 1.4;
+  tr.start_sd = 0.01;
+  auto still = [](double) { return 0.0; };
+  auto leaves = [](int side) { return [side](double t) { return t > 1.5 ? side * 0.5 * (t - 1.5) : 0.0; }; };
+  const SubjectRun right = run_subject(tr, Side::kRight, 1800, leaves(+1), still);
+  const SubjectRun left = run_subject(tr, Side::kRight, 1800, leaves(-1), still);
+  EXPECT_EQ(right.mode, "following");
+  EXPECT_EQ(left.mode, "leading");
+  // Either way it now pushes toward its own side, right.
+  EXPECT_GT(right.force.back(), 0.0);
+  EXPECT_GT(left.force.back(), 0.0);
+  // Uninformed, it follows the cursor to the left.
+  const SubjectRun none = run_subject(tr, Side::kNone, 1800, leaves(-1), still);
+  EXPECT_EQ(none.mode, "following");
+  EXPECT_LT(none.force.back(), 0.0);
 }
 
 using test::short_scenario;

@@ -13,12 +13,26 @@ targets:
   - {summary: /predictors/FM/accuracy, value: 0.8272, scale: 0.08, weight: 0.5}
   - {summary: /predictors/XM/accuracy, value: 0.7409, scale: 0.08, weight: 0.5}
   - {summary: /predictors/SRMS/accuracy, value: 0.5343, scale: 0.08, weight: 0.5}
+  # Tables II and III and the start times give significance marks, not values: the targets
+  # are Student's t statistics (summary.json /t_tests, in the order of summary.cpp) a little
+  # beyond the paper's significance with this protocol's sample sizes. HFOP has about 37
+  # choices per decision type (df ≈ 72): p < 0.005 needs |t| > 2.9, so the target is 4.
+  # ALONE vs HFOP (df ≈ 110) and the paired start times (≈ 110 pairs): p < 0.001 needs
+  # |t| > 3.4, so the target is 4.5. "No difference" findings target t = 0.
+  - {summary: /t_tests/0/t, value: 0.0, scale: 1.5, weight: 0.5}      # HFOP SAME ~ ONE
+  - {summary: /t_tests/1/t, value: 4.0, scale: 1.5}                   # HFOP SAME > OPPO **
+  - {summary: /t_tests/2/t, value: 4.0, scale: 1.5}                   # HFOP ONE > OPPO **
+  - {summary: /t_tests/9/t, value: 4.5, scale: 1.5}                   # SAME: ALONE > HFOP **
+  - {summary: /t_tests/12/t, value: 4.5, scale: 1.5}                  # ONE: ALONE > HFOP **
+  - {summary: /t_tests/15/t, value: 4.5, scale: 1.5}                  # OPPO: ALONE > HFOP **
+  - {summary: /start_times/HFOP/t, value: -4.5, scale: 1.5}           # leader < follower
 parameters:
   - {key: humans.start_mean.mean, step: 0.08}
-  - {key: humans.start_sd.mean, step: 0.03}
   - {key: humans.movement_time.mean, step: 0.08}
+  - {key: humans.follow_time.mean, step: 0.08}
   - {key: humans.detect_fraction.mean, step: 0.05}
-  - {key: humans.detect_force.mean, step: 0.05}
+  - {key: humans.detect_force.mean, step: 0.1}
+  - {key: humans.yield_time.mean, step: 0.1}
   - {key: humans.yield_force.mean, step: 0.2}
 conditions: [HFOP, ALONE]
-evaluations: 40
+evaluations: 28
