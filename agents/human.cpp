@@ -47,17 +47,28 @@ std::string_view Human::mode() const {
   return "?";
 }
 
-void Human::move_to(int side, double t, double x_from, double duration) {
+double Human::Reach::at(double t) const {
+  const double T = duration, tau = std::clamp(t - t0, 0.0, T), d = x1 - x0;
+  // x(τ) = x0 + v0·τ + c3·τ³ + c4·τ⁴ + c5·τ⁵ with x, x', x'' matching (x0, v0, 0) at τ = 0
+  // and (x1, 0, 0) at τ = T.
+  const double c3 = (10.0 * d - 6.0 * v0 * T) / (T * T * T), c4 = (-15.0 * d + 8.0 * v0 * T) / (T * T * T * T),
+               c5 = (6.0 * d - 3.0 * v0 * T) / (T * T * T * T * T);
+  return x0 + tau * (v0 + tau * tau * (c3 + tau * (c4 + tau * c5)));
+}
+
+void Human::move_to(int side, double t, const Observation& obs, double duration) {
   side_ = side;
-  reach_ = controllers::min_jerk_from(x_from, side * ctx_.x_max, t, duration);
+  reach_ = Reach{.x0 = obs.hand_position, .v0 = obs.hand_velocity, .x1 = side * ctx_.x_max, .t0 = t, .duration = duration};
   yield_timer_ = 0.0;
 }
 
 double Human::intended_position(double t, const Screen& screen) {
   const PathSample ahead = screen.path(t + traits_.lead);
   if (state_ == State::kLeading || state_ == State::kFollowing || state_ == State::kDone) {
-    if (reach_ && !reach_->done(t)) return reach_->at(t).position;
-    return branch(ahead, side_);
+    if (reach_ && !reach_->done(t)) return reach_->at(t);
+    // Arrived, it holds its branch: at X_MAX until the branch has opened there (before and
+    // during the opening, as the visual correction below), then the branch as drawn.
+    return t + traits_.lead < fork_ + 1.0 ? side_ * ctx_.x_max : branch(ahead, side_);
   }
   return ahead.forked ? 0.5 * (ahead.left + ahead.right) : ahead.centre;  // undecided: between the branches
 }
@@ -94,7 +105,9 @@ double Human::act(const Observation& obs) {
       int partner = 0;
       bool partner_seen = false;
       std::string_view how;
-      if (!ctx_.told_alone && std::abs(moved) > traits_.detect_fraction * ctx_.x_max) {
+      const double speed = (cursor - cursor_before) / kMotionWindow;  // seen cursor speed
+      if (!ctx_.told_alone && (std::abs(moved) > traits_.detect_fraction * ctx_.x_max ||
+                               (std::abs(speed) > traits_.detect_speed && moved * speed > 0))) {
         partner = moved > 0 ? 1 : -1;
         partner_seen = true;
         how = "partner initiative seen";
@@ -107,18 +120,18 @@ double Human::act(const Observation& obs) {
       if (partner != 0 && (side_ == 0 || partner == side_)) {
         // The partner goes where it would go, or it has no information: it joins the
         // movement under way with a quick catch-up reach.
-        move_to(partner, t, obs.hand_position, traits_.follow_time);
+        move_to(partner, t, obs, traits_.follow_time);
         set_state(State::kFollowing, how);
       } else if (partner_seen) {
         // The cursor goes against what its screen shows: it insists on its side at once.
         // The conflict is settled by the yield rule below, not by who saw whom. A push
         // only felt against its side is not acted upon (force alone is ambiguous: its own
         // intent's wander changes it too); its impedance resists it meanwhile.
-        move_to(side_, t, obs.hand_position, traits_.movement_time);
+        move_to(side_, t, obs, traits_.movement_time);
         set_state(State::kLeading, "partner initiative seen against own side: insists");
       } else if (t >= start_time_) {  // (also when a push was felt against its side)
         const bool informed = side_ != 0;
-        move_to(informed ? side_ : (rng_.bernoulli(0.5) ? 1 : -1), t, obs.hand_position, traits_.movement_time);
+        move_to(informed ? side_ : (rng_.bernoulli(0.5) ? 1 : -1), t, obs, traits_.movement_time);
         set_state(State::kLeading, informed ? "start time" : "no information: own choice");
       }
       break;
@@ -132,7 +145,7 @@ double Human::act(const Observation& obs) {
       const bool stuck = !arrived && !coming;
       yield_timer_ = stuck && felt * side_ > traits_.yield_force ? yield_timer_ + dt : 0.0;
       if (yield_timer_ >= traits_.yield_time) {
-        move_to(-side_, t, obs.hand_position, traits_.follow_time);
+        move_to(-side_, t, obs, traits_.follow_time);
         set_state(State::kDone, "yielded under force");
       }
       [[fallthrough]];
@@ -151,13 +164,12 @@ double Human::act(const Observation& obs) {
   if (!reaching) {
     const PathSample under = screen.path(t - traits_.visual_delay);
     const bool committed = state_ == State::kLeading || state_ == State::kFollowing || state_ == State::kDone;
-    // Committed, it aims at its branch: where the branch will be while it opens (the first
-    // second after the fork), the branch itself afterwards (hold and merge).
+    // Committed, it aims at its branch: where the branch will be, from the commitment (also
+    // before the fork: it does not pull back to the centre line it has left on purpose) to
+    // the first second after the fork, the branch itself afterwards (hold and merge).
     const double seen_at = t - traits_.visual_delay;
-    double target = under.centre;
-    if (under.forked)
-      target = !committed ? 0.5 * (under.left + under.right)
-                          : (seen_at < fork_ + 1.0 ? side_ * ctx_.x_max : branch(under, side_));
+    double target = under.forked ? 0.5 * (under.left + under.right) : under.centre;
+    if (committed) target = seen_at < fork_ + 1.0 ? side_ * ctx_.x_max : branch(under, side_);
     correction_ += dt * (traits_.feedback_gain * (target - cursor) - kCorrectionLeak * correction_);
   }
 

@@ -27,7 +27,6 @@
 
 #include "agents/agent.h"
 #include "agents/delay_line.h"
-#include "controllers/min_jerk.h"
 #include "sim/random.h"
 
 namespace dyadsim::agents {
@@ -50,14 +49,17 @@ struct HumanTraits {
   double start_mean = 0.80;      // s, [0.2, 1.5]: initiative start, from the CHOICE start (calibrated)
   double start_sd = 0.12;        // s, [0.01, 0.5]
   double movement_time = 0.65;   // s, [0.2, 1.5]: minimum-jerk reach to a branch
-  double detect_fraction = 0.2;  // [0.05, 0.9]: partner initiative seen as cursor travel / X_MAX (calibrated)
+  double detect_fraction = 0.15; // [0.05, 0.9]: partner initiative seen as cursor travel / X_MAX (calibrated)
   double detect_force = 0.6;     // N, [0.05, 3]: partner initiative felt: change of the handle force (calibrated)
   double uninformed_wait = 0.35; // s, [0, 1.5]: extra wait for the partner without information
   double yield_force = 1.0;      // N, [0.1, 5]: conflict: effort that makes it give way...
-  double yield_time = 0.3;       // s, [0.02, 1]: ...when sustained this long
+  double yield_time = 0.4;       // s, [0.02, 1]: ...when sustained this long
   double follow_time = 0.25;     // s, [0.1, 1.5]: minimum-jerk catch-up when joining the partner's
                                  // movement (or giving way to it): a correction toward a
                                  // target already under way, shorter than a planned reach
+  double detect_speed = 0.03;    // m/s, [0.005, 0.5]: partner initiative seen as the cursor heading
+                                 // off (seen speed over 50 ms, away from where it was): well
+                                 // above the BODY wander of the cursor (≈ 10 mm/s)
 };
 
 struct HumanContext {
@@ -83,7 +85,17 @@ class Human : public Agent {
     state_ = s;
     cause_ = cause;
   }
-  void move_to(int side, double t, double x_from, double duration);
+  // A minimum-jerk reach that starts with the hand's own velocity (and no acceleration)
+  // and ends at rest on the target: the quintic of Flash & Hogan (1985) with a moving start.
+  // From rest it is exactly the classic reach; joining a movement already under way, it
+  // carries on with it instead of braking it.
+  struct Reach {
+    double x0 = 0.0, v0 = 0.0, x1 = 0.0;  // m, m/s, m
+    double t0 = 0.0, duration = 1.0;      // s
+    double at(double t) const;            // m, equilibrium-point position
+    bool done(double t) const { return t >= t0 + duration; }
+  };
+  void move_to(int side, double t, const Observation& obs, double duration);
   double intended_position(double t, const Screen& screen);
 
   HumanTraits traits_;
@@ -98,7 +110,7 @@ class Human : public Agent {
   double cursor_at_start_ = 0.0;  // m, seen cursor at the CHOICE start
   double felt_level_ = 0.0;       // N, the recent level of the felt force (adapted to)
   int side_ = 0;                  // −1, +1 once committed
-  std::optional<controllers::MinJerk> reach_;
+  std::optional<Reach> reach_;
   double yield_timer_ = 0.0;      // s above the yield force
   // Motor state.
   double correction_ = 0.0;       // m, integrated visual correction

@@ -30,7 +30,8 @@ const std::array<TraitInfo, kTraitCount>& trait_table() {
       {"uninformed_wait", &HumanTraits::uninformed_wait, 0.0, 1.5, 0.15 * 0.35},
       {"yield_force", &HumanTraits::yield_force, 0.1, 5.0, 0.15 * 1.0},
       {"yield_time", &HumanTraits::yield_time, 0.02, 1.0, 0.15 * 0.3},
-      {"follow_time", &HumanTraits::follow_time, 0.1, 1.5, 0.15 * 0.25},  // last: earlier traits keep their draws
+      {"follow_time", &HumanTraits::follow_time, 0.1, 1.5, 0.15 * 0.25},  // added last: earlier
+      {"detect_speed", &HumanTraits::detect_speed, 0.005, 0.5, 0.15 * 0.03},  // traits keep their draws
   }};
   return t;
 }

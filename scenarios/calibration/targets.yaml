@@ -35,4 +35,4 @@ parameters:
   - {key: humans.yield_time.mean, step: 0.1}
   - {key: humans.yield_force.mean, step: 0.2}
 conditions: [HFOP, ALONE]
-evaluations: 28
+evaluations: 24
