@@ -20,8 +20,8 @@ timed() {
   cat "$work/t"
 }
 
-set -- $(timed "$dyadsim" batch $opt -n "$n" --jobs 1 --out "$work/j1"); t1=$1 m1=$2
-set -- $(timed "$dyadsim" batch $opt -n "$n" --jobs 2 --out "$work/j2"); t2=$1
+set -- $(timed "$dyadsim" batch $opt -n "$n" --jobs 1 --out "$work/j1"); t1=$1
+set -- $(timed "$dyadsim" batch $opt -n "$n" --jobs 2 --out "$work/j2"); t2=$1 m2=$2
 diff -r "$work/j1" "$work/j2" > /dev/null || { echo "jobs 1 and 2 differ"; exit 1; }
 echo "batch of $n replications: 1 job $t1 s, 2 jobs $t2 s: scaling $(awk "BEGIN { printf \"%.2f\", $t1 / $t2 }")x"
 if command -v mpirun > /dev/null; then
@@ -31,4 +31,4 @@ if command -v mpirun > /dev/null; then
 fi
 big=$((n * 10))
 set -- $(timed "$dyadsim" batch $opt -n "$big" --jobs 2 --out "$work/big"); tb=$1 mb=$2
-echo "peak memory: $n replications $((m1 / 1024)) MiB (1 job), $big replications $((mb / 1024)) MiB (2 jobs, $tb s)"
+echo "peak memory (2 jobs): $n replications $((m2 / 1024)) MiB, $big replications $((mb / 1024)) MiB ($tb s)"
