@@ -25,7 +25,7 @@ set -- $(timed "$dyadsim" batch $opt -n "$n" --jobs 2 --out "$work/j2"); t2=$1 m
 diff -r "$work/j1" "$work/j2" > /dev/null || { echo "jobs 1 and 2 differ"; exit 1; }
 echo "batch of $n replications: 1 job $t1 s, 2 jobs $t2 s: scaling $(awk "BEGIN { printf \"%.2f\", $t1 / $t2 }")x"
 if command -v mpirun > /dev/null; then
-  set -- $(timed mpirun -np 2 "$dyadsim" batch $opt -n "$n" --out "$work/mpi"); tm=$1
+  set -- $(timed mpirun --oversubscribe -np 2 "$dyadsim" batch $opt -n "$n" --out "$work/mpi"); tm=$1
   diff -r "$work/j1" "$work/mpi" > /dev/null || { echo "MPI differs"; exit 1; }
   echo "                 2 MPI ranks $tm s: scaling $(awk "BEGIN { printf \"%.2f\", $t1 / $tm }")x"
 fi

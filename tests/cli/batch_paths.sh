@@ -24,8 +24,9 @@ shards)
   same "$work/merged" ;;
 mpi)
   reference
-  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1  # CI runs as root
-  mpirun -np 2 "$dyadsim" batch --scenario "$scenario" -n $n --out "$work/mpi" > /dev/null 2>> "$work/stderr.log"
+  # CI runs as root; --oversubscribe: a CI machine may have fewer cores than ranks.
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  mpirun --oversubscribe -np 2 "$dyadsim" batch --scenario "$scenario" -n $n --out "$work/mpi" > /dev/null 2>> "$work/stderr.log"
   same "$work/mpi" ;;
 resume)
   reference
