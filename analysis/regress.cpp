@@ -48,9 +48,11 @@ std::string values(const std::vector<json>& v) {
 }
 
 // A figure present on one side only is a change in either mode.
-bool missing_side(const std::string& k, const FigureTable& other, const char* where, Comparison& c) {
+enum class Absent { kInNew, kInOld };
+bool missing_side(const std::string& k, const FigureTable& other, Absent where, Comparison& c) {
   if (other.count(k)) return false;
-  c.changes.push_back({k, where[0] == 'o' ? "(absent)" : "present", where[0] == 'o' ? "present" : "(absent)"});
+  const bool in_new = where == Absent::kInNew;
+  c.changes.push_back({k, in_new ? "present" : "(absent)", in_new ? "(absent)" : "present"});
   return true;
 }
 
@@ -109,11 +111,11 @@ Comparison compare_exact(const FigureTable& old, const FigureTable& now) {
   Comparison c;
   c.mode = "exact";
   for (const auto& [k, v] : old) {
-    if (missing_side(k, now, "new", c)) continue;
+    if (missing_side(k, now, Absent::kInNew, c)) continue;
     ++c.figures;
     if (json(v) != json(now.at(k))) c.changes.push_back({k, values(v), values(now.at(k))});
   }
-  for (const auto& [k, v] : now) missing_side(k, old, "old", c);
+  for (const auto& [k, v] : now) missing_side(k, old, Absent::kInOld, c);
   return c;
 }
 
@@ -123,7 +125,7 @@ Comparison compare_tolerance(const FigureTable& old, const FigureTable& now, dou
   c.alpha = alpha;
   std::vector<FigureChange> tested;  // Welch-tested figures, with their p
   for (const auto& [k, v] : old) {
-    if (missing_side(k, now, "new", c)) continue;
+    if (missing_side(k, now, Absent::kInNew, c)) continue;
     ++c.figures;
     const std::vector<double> a = finite(v), b = finite(now.at(k));
     const Summary sa = summarize(a), sb = summarize(b);
@@ -139,7 +141,7 @@ Comparison compare_tolerance(const FigureTable& old, const FigureTable& now, dou
     const TTest t = welch_t_test(a, b);
     if (std::isfinite(t.p)) tested.push_back({k, spread(sa), spread(sb), t.p});
   }
-  for (const auto& [k, v] : now) missing_side(k, old, "old", c);
+  for (const auto& [k, v] : now) missing_side(k, old, Absent::kInOld, c);
   // Benjamini–Hochberg at level alpha: the largest k with p_(k) <= k·alpha/m sets the cut.
   // When nothing changed, a false alarm is as rare as alpha (as with Bonferroni); when a
   // change moves many correlated figures, far more of them are reported.

@@ -20,14 +20,6 @@ namespace {
 
 using nlohmann::ordered_json;
 
-std::optional<std::string> read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -42,6 +34,14 @@ analysis::Reproduction reproduce_replication(const scenarios::Scenario& sc, cons
 }
 
 }  // namespace
+
+std::optional<std::string> read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 ordered_json batch_manifest(const BatchSpec& spec) {
   return {{"replications", spec.replications}, {"agents", spec.scripted ? "scripted" : "model"},

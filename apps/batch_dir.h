@@ -44,6 +44,9 @@ void prepare_batch_dir(const std::filesystem::path& dir, const scenarios::Scenar
 
 std::filesystem::path replication_dir(const std::filesystem::path& dir, int r);
 
+// A file's whole content, or nothing if it cannot be read.
+std::optional<std::string> read_text(const std::filesystem::path& p);
+
 // Replication r's summary.json text, if it finished; a partial replication is not there.
 std::optional<std::string> finished_replication(const std::filesystem::path& dir, int r);
 

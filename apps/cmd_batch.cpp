@@ -39,33 +39,36 @@ void run_batch(const Options& o, const MpiWorld* mpi) {
   for (int r = 0; r < spec.replications; ++r) owned += mine.owns(r);
   std::string label = "dyadsim batch";
   if (mine.of > 1) label += (mpi ? " rank " : " shard ") + std::to_string(mine.index) + "/" + std::to_string(mine.of);
-  nlohmann::ordered_json texts = nlohmann::ordered_json::array();  // [r, summary.json text] of mine
+  std::map<int, std::string> by_r;  // summary.json text by replication: mine, then (MPI) everyone's
   {
     Progress progress(label, owned);
     std::vector<int> pending;
     for (int r = 0; r < spec.replications; ++r) {
       if (!mine.owns(r)) continue;
-      if (const std::optional<std::string> done = finished_replication(o.out, r)) {
-        texts.push_back({r, *done});
+      if (std::optional<std::string> done = finished_replication(o.out, r)) {
+        by_r[r] = std::move(*done);
         progress.done(r, false);
       } else {
         pending.push_back(r);
       }
     }
-    const std::vector<std::string> ran = run_replications(
+    std::vector<std::string> ran = run_replications(
         pending, jobs, progress, [&](int r, int trial_jobs) { return run_replication(o.out, sc, spec, r, trial_jobs); });
-    for (size_t i = 0; i < pending.size(); ++i) texts.push_back({pending[i], ran[i]});
+    for (size_t i = 0; i < pending.size(); ++i) by_r[pending[i]] = std::move(ran[i]);
   }
   if (in_files.of > 1) {
     std::cerr << label << ": " << owned << " replication(s) in " << o.out.string()
               << "; when every shard is done: dyadsim merge --out DIR SHARD_DIR...\n";
     return;
   }
-  // Gathered (MPI) and reduced in replication order: the same as one process.
-  std::map<int, std::string> by_r;
-  for (const std::string& part : mpi ? mpi->gather(texts.dump()) : std::vector<std::string>{texts.dump()})
-    for (const auto& e : nlohmann::ordered_json::parse(part)) by_r[e[0].get<int>()] = e[1].get<std::string>();
-  if (mpi && mpi->rank() != 0) return;
+  if (mpi) {  // gathered at rank 0, then reduced in replication order like one process
+    nlohmann::ordered_json mine_json = nlohmann::ordered_json::array();
+    for (const auto& [r, text] : by_r) mine_json.push_back({r, text});
+    const std::vector<std::string> parts = mpi->gather(mine_json.dump());
+    if (mpi->rank() != 0) return;
+    for (const std::string& part : parts)
+      for (const auto& e : nlohmann::ordered_json::parse(part)) by_r[e[0].get<int>()] = e[1].get<std::string>();
+  }
   std::vector<analysis::ReplicationResult> reps;
   for (const auto& [r, text] : by_r) reps.push_back(parse_replication(text));
   write_batch_aggregate(o.out, reps);

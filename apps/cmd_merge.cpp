@@ -1,9 +1,7 @@
 // dyadsim merge: the shards of a batch (dyadsim batch --shard i/N, e.g. a Slurm job array)
 // gathered into one batch folder, identical to what a single process writes.
-#include <fstream>
 #include <iostream>
 #include <map>
-#include <sstream>
 
 #include "apps/batch_dir.h"
 #include "apps/commands.h"
@@ -13,11 +11,8 @@ namespace dyadsim::apps {
 namespace {
 
 std::string read_or_throw(const std::filesystem::path& p, const std::string& what) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::invalid_argument(p.parent_path().string() + " is not " + what + " (no " + p.filename().string() + ")");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  if (std::optional<std::string> text = read_text(p)) return *text;
+  throw std::invalid_argument(p.parent_path().string() + " is not " + what + " (no " + p.filename().string() + ")");
 }
 
 struct ShardDir {
