@@ -19,8 +19,9 @@ constexpr double kWanderTime = 0.3;       // s: correlation time of the intent's
 // keeps the partners' slow tug of BODY tracking from reading as an initiative.
 constexpr double kForceAdaptation = 0.5;  // s: time constant of that recent level
 // Under conflict, "the cursor comes its way" is judged on the seen cursor's speed over the
-// last kMotionWindow: more than kComingSpeed toward its side (a fifth of the fork's peak
-// opening speed, 1.875·25 mm / 0.5 s) counts as the partner giving way.
+// last kMotionWindow: more than kComingSpeed toward its side (twice the cursor's BODY
+// wander, a fifth of the peak speed of a half-second reach, 1.875·25 mm / 0.5 s) counts as
+// the partner giving way.
 constexpr double kMotionWindow = 0.05;    // s
 constexpr double kComingSpeed = 0.02;     // m/s
 

@@ -46,16 +46,16 @@ struct HumanTraits {
                                  // correlation), which the visual feedback corrects
   double lead = 0.15;            // s, [0, 0.5]: how far ahead on the path the hand aims
   double feedback_gain = 2.0;    // 1/s, [0, 10]: correction of the seen tracking error
-  double start_mean = 0.80;      // s, [0.2, 1.5]: initiative start, from the CHOICE start (calibrated)
+  double start_mean = 0.70;      // s, [0.2, 1.5]: initiative start, from the CHOICE start (calibrated)
   double start_sd = 0.12;        // s, [0.01, 0.5]
-  double movement_time = 0.73;   // s, [0.2, 1.5]: minimum-jerk reach to a branch (calibrated)
+  double movement_time = 0.58;   // s, [0.2, 1.5]: minimum-jerk reach to a branch (calibrated)
   double detect_fraction = 0.15; // [0.05, 0.9]: partner initiative seen as cursor travel / X_MAX (calibrated)
   double detect_force = 0.6;     // N, [0.05, 3]: partner initiative felt: change of the handle force (calibrated)
-  double uninformed_wait = 0.35; // s, [0, 1.5]: extra wait for the partner without information
-  double yield_force = 1.0;      // N, [0.1, 5]: conflict: effort that makes it give way...
-  double yield_time = 0.30000000000000004;  // s, [0.02, 1]: ...when sustained this long
-                                            // (calibrated: 0.4 − 0.1, the search's value bit for bit)
-  double follow_time = 0.25;     // s, [0.1, 1.5] (calibrated): minimum-jerk catch-up when joining the partner's
+  double uninformed_wait = 0.70; // s, [0, 1.5]: extra wait for the partner without information (calibrated)
+  double yield_force = 1.2;      // N, [0.1, 5]: conflict: effort that makes it give way... (calibrated)
+  double yield_time = 0.8999999999999999;  // s, [0.02, 1]: ...when sustained this long
+                                          // (calibrated: 0.7 + 0.1 + 0.1, the search's value bit for bit)
+  double follow_time = 0.32;     // s, [0.1, 1.5] (calibrated): minimum-jerk catch-up when joining the partner's
                                  // movement (or giving way to it): a correction toward a
                                  // target already under way, shorter than a planned reach
   double detect_speed = 0.03;    // m/s, [0.005, 0.5]: partner initiative seen as the cursor heading

@@ -58,7 +58,7 @@ CalibrationSpec load_calibration_spec(const std::filesystem::path& file) {
     bad(file, std::string("cannot read: ") + e.what());
   }
   if (!root.IsMap()) bad(file, "expected a map with targets and parameters");
-  only_keys(root, file, "", {"targets", "parameters", "conditions", "evaluations"});
+  only_keys(root, file, "", {"targets", "parameters", "conditions", "evaluations", "replications"});
   CalibrationSpec s;
   for (const auto& t : root["targets"]) {
     only_keys(t, file, "targets[].", {"summary", "value", "scale", "weight"});
@@ -88,8 +88,10 @@ CalibrationSpec load_calibration_spec(const std::filesystem::path& file) {
     }
   }
   if (root["evaluations"]) s.evaluations = root["evaluations"].as<int>();
+  if (root["replications"]) s.replications = root["replications"].as<int>();
   if (s.targets.empty() || s.parameters.empty()) bad(file, "needs at least one target and one parameter");
   if (s.evaluations < 1) bad(file, "evaluations = " + std::to_string(s.evaluations) + ": must be >= 1");
+  if (s.replications < 1) bad(file, "replications = " + std::to_string(s.replications) + ": must be >= 1");
   return s;
 }
 
@@ -125,15 +127,22 @@ CalibrationResult calibrate(const scenarios::Scenario& start, const CalibrationS
       st.loss = INFINITY;
       return std::pair{st, s};
     }
-    Experiment e = run_experiment(s, scenarios::make_agents(s), jobs, 0, spec.conditions);
-    const Analysis a = analyse(e.records, s);
-    for (const CalibrationTarget& t : spec.targets) {
-      const double sim = read(a.summary, t.summary);
+    std::vector<double> sum(spec.targets.size(), 0.0);
+    bool diverged = false;
+    for (int r = 0; r < spec.replications; ++r) {
+      Experiment e = run_experiment(s, scenarios::make_agents(s), jobs, r, spec.conditions);
+      diverged = diverged || !e.diverged.empty();
+      const Analysis a = analyse(e.records, s);
+      for (size_t k = 0; k < spec.targets.size(); ++k) sum[k] += read(a.summary, spec.targets[k].summary);
+    }
+    for (size_t k = 0; k < spec.targets.size(); ++k) {
+      const CalibrationTarget& t = spec.targets[k];
+      const double sim = sum[k] / spec.replications;  // NaN if undefined in any replication
       st.simulated.push_back(sim);
       const double d = std::isfinite(sim) ? (sim - t.value) / t.scale : 10.0;  // undefined: a large penalty
       st.loss += t.weight * d * d;
     }
-    if (!e.diverged.empty()) st.loss = INFINITY;
+    if (diverged) st.loss = INFINITY;
     return std::pair{st, s};
   };
 

@@ -3,7 +3,8 @@
 // summary.json) with the paper's values and tolerances, and the scenario keys to tune with
 // their initial steps. Coordinate descent with step halving minimises
 //   loss = Σ weight · ((simulated − target) / scale)²
-// over seeded runs of the protocol's HFOP and ALONE trials (or those the file names).
+// over seeded runs of the protocol's HFOP and ALONE trials (or those the file names), each
+// target the mean of its figure over a fixed set of replications.
 // Everything is deterministic: the same files give the same path and result.
 #pragma once
 
@@ -34,6 +35,10 @@ struct CalibrationSpec {
   std::vector<CalibrationParameter> parameters;
   std::vector<controllers::Condition> conditions = {controllers::Condition::kHfop, controllers::Condition::kAlone};
   int evaluations = 40;  // >= 1: the budget
+  // >= 1: replications of the protocol per evaluation (replications 0..K-1, the same for
+  // every candidate: common random numbers). A target is the mean of its figure over them,
+  // which tames the noise of one seed's t statistics.
+  int replications = 1;
 };
 
 // Reads a targets file (strict: unknown keys are errors naming the key).
@@ -43,7 +48,8 @@ struct CalibrationStep {
   int evaluation = 0;
   std::vector<double> values;      // the parameters, in spec order
   double loss = 0.0;
-  std::vector<double> simulated;   // each target's simulated value (NaN if undefined)
+  std::vector<double> simulated;   // each target's simulated value, the mean over the
+                                   // replications (NaN if undefined in any)
   bool accepted = false;
 };
 

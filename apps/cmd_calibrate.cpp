@@ -13,7 +13,7 @@ void add_calibrate_command(CLI::App& app) {
   struct Options {
     ScenarioOptions scenario;
     std::filesystem::path targets = "scenarios/calibration/targets.yaml";
-    std::optional<int> evaluations;
+    std::optional<int> evaluations, replications;
     int jobs = default_jobs();
     std::filesystem::path out = "out/calibrate";
   };
@@ -26,12 +26,16 @@ void add_calibrate_command(CLI::App& app) {
   o->scenario.add_to(*cmd);
   cmd->add_option("--targets", o->targets, "Targets file")->capture_default_str();
   cmd->add_option("--evaluations", o->evaluations, "Budget, overriding the targets file's");
+  cmd->add_option("--replications", o->replications,
+                  "Replications per evaluation (a target is its figure's mean over them), overriding the targets file's")
+      ->check(CLI::PositiveNumber);
   add_jobs_option(*cmd, o->jobs);
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->callback([o] {
     const scenarios::Scenario start = o->scenario.resolve();
     analysis::CalibrationSpec spec = analysis::load_calibration_spec(o->targets);
     if (o->evaluations) spec.evaluations = *o->evaluations;
+    if (o->replications) spec.replications = *o->replications;
     std::filesystem::create_directories(o->out);
     // The log is appended as the search goes, so an interrupted run keeps what it did.
     const auto log_path = o->out / "calibration.csv";

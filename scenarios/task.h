@@ -14,7 +14,7 @@
 // duration, derived so that the parts fill trial_duration exactly:
 //   body_duration = (trial_duration - N * choice_duration) / (N + 1),
 //   choice_duration = choice_straight + fork_transition + branch_hold + merge_transition.
-// With the defaults: choice 5 s, body 40/17 ≈ 2.353 s, forks every ≈ 7.353 s.
+// With the defaults: choice 4.7 s, body 44.8/17 ≈ 2.635 s, forks every ≈ 7.335 s.
 //
 // Shapes (the paper gives only "sinusoidal" and "fork"; these are our choices):
 //  - BODY: one raised-cosine bump, x = σ·A·(1 - cos 2πu)/2, u ∈ [0, 1) through the part,
@@ -70,7 +70,11 @@ struct TaskParams {
   double trial_duration = 120.0;   // s, > 0
   int choices_per_trial = 16;      // ≥ 0; must leave room for the BODY parts (see above)
   double choice_straight = 1.0;    // s, ≥ 0: straight centre line before the fork
-  double fork_transition = 0.5;    // s, > 0: split from the centre to ∓x_max
+  // s, > 0: split from the centre to ∓x_max. The paper does not give it; its subjects,
+  // tracking with a 4 s preview, cross 30 % of X_MAX 0.899 s after the CHOICE start and end
+  // their motion about 0.2 s later, so the branches must be open by about 1.1-1.2 s: 0.2 s.
+  // (With 0.5 s the calibrated subjects were a third of a second early for the path.)
+  double fork_transition = 0.2;
   double branch_hold = 3.0;        // s, ≥ 0: straight on the branches
   double merge_transition = 0.5;   // s, > 0: merge from ∓x_max back to the centre
   double x_max = 0.025;            // m, > 0: branch offset (paper: 80 px ≈ 25 mm)

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "analysis/experiment.h"
+#include "scenarios/agent_factory.h"
 #include "tests/scenario_fixture.h"
 
 #include <filesystem>
@@ -44,6 +46,8 @@ TEST(Calibration, BadTargetsFilesAreRejectedByKey) {
   EXPECT_THAT(load_error(ok_target + "parameters: [{key: humans.start_mean.mean, step: 0.1}]\nconditions: [HFP]\n"),
               testing::HasSubstr("unknown condition 'HFP'"));
   EXPECT_THAT(load_error("targets: []\nparameters: []\n"), testing::HasSubstr("at least one target"));
+  EXPECT_THAT(load_error(ok_target + "parameters: [{key: humans.start_mean.mean, step: 0.1}]\nreplications: 0\n"),
+              testing::HasSubstr("replications = 0"));
 }
 
 TEST(Calibration, SearchIsDeterministicAndNeverWorsensTheBest) {
@@ -60,6 +64,24 @@ TEST(Calibration, SearchIsDeterministicAndNeverWorsensTheBest) {
     EXPECT_LE(a.best_loss, a.steps[i].loss);
   }
   EXPECT_EQ(scenarios::to_yaml(a.best), scenarios::to_yaml(b.best));
+}
+
+TEST(Calibration, ATargetIsTheMeanOverTheReplications) {
+  scenarios::Scenario sc = test::short_scenario();
+  sc.protocol.dyads = 1;
+  CalibrationSpec spec;
+  spec.targets = {{"/predictors/1C/mean_time_s", 0.9, 0.05, 1.0}};
+  spec.parameters = {{"humans.start_mean.mean", 0.1}};
+  spec.evaluations = 1;
+  spec.replications = 2;
+  double sum = 0.0;
+  for (int r = 0; r < 2; ++r) {
+    Experiment e = run_experiment(sc, scenarios::make_agents(sc), 2, r, spec.conditions);
+    sum += analyse(e.records, sc).summary.at("predictors").at("1C").at("mean_time_s").get<double>();
+  }
+  const CalibrationResult c = calibrate(sc, spec, 2);
+  ASSERT_EQ(c.steps.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.steps[0].simulated[0], sum / 2);
 }
 
 }  // namespace

@@ -43,8 +43,8 @@ std::array<int, 3> count_types(const Task& task) {
 TEST(TaskTest, DefaultsAreValidAndFillTheTrial) {
   const TaskParams p;
   EXPECT_NO_THROW(p.validate());
-  EXPECT_DOUBLE_EQ(p.choice_duration(), 5.0);
-  EXPECT_NEAR(p.body_duration(), 40.0 / 17.0, kTimeTol);
+  EXPECT_NEAR(p.choice_duration(), 1.0 + 0.2 + 3.0 + 0.5, kTimeTol);
+  EXPECT_NEAR(p.body_duration(), (120.0 - 16 * 4.7) / 17.0, kTimeTol);
 }
 
 TEST(TaskTest, ChoiceScheduleFitsTheTrial) {
@@ -375,8 +375,8 @@ TEST(TaskTest, ValidateRejectsBadValues) {
   p.trial_duration = 0.0;
   expect_rejected(p, "task.trial_duration", "got 0");
   p = {};
-  p.choices_per_trial = 24;  // 24 × 5 s = 120 s: no room for BODY parts
-  expect_rejected(p, "task.choices_per_trial", "24");
+  p.choices_per_trial = 26;  // 26 × 4.7 s > 120 s: no room for BODY parts
+  expect_rejected(p, "task.choices_per_trial", "26");
   p = {};
   p.choices_per_trial = -1;
   expect_rejected(p, "task.choices_per_trial", "-1");

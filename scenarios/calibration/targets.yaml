@@ -34,5 +34,9 @@ parameters:
   - {key: humans.detect_force.mean, step: 0.1}
   - {key: humans.yield_time.mean, step: 0.1}
   - {key: humans.yield_force.mean, step: 0.2}
+  - {key: humans.uninformed_wait.mean, step: 0.15}
 conditions: [HFOP, ALONE]
-evaluations: 24
+# Each evaluation runs replications 0-2 (the same seeds for every candidate) and a target
+# is its figure's mean over them: one seed's t statistics vary by about ±1.
+replications: 3
+evaluations: 40
