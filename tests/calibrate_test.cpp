@@ -50,13 +50,23 @@ TEST(Calibration, BadTargetsFilesAreRejectedByKey) {
               testing::HasSubstr("replications = 0"));
 }
 
-TEST(Calibration, SearchIsDeterministicAndNeverWorsensTheBest) {
+// A one-dyad protocol and a one-target, one-parameter search of `evaluations` steps.
+scenarios::Scenario one_dyad() {
   scenarios::Scenario sc = test::short_scenario();
   sc.protocol.dyads = 1;
+  return sc;
+}
+CalibrationSpec crossing_time_search(int evaluations) {
   CalibrationSpec spec;
   spec.targets = {{"/predictors/1C/mean_time_s", 0.9, 0.05, 1.0}};
   spec.parameters = {{"humans.start_mean.mean", 0.1}};
-  spec.evaluations = 3;
+  spec.evaluations = evaluations;
+  return spec;
+}
+
+TEST(Calibration, SearchIsDeterministicAndNeverWorsensTheBest) {
+  const scenarios::Scenario sc = one_dyad();
+  const CalibrationSpec spec = crossing_time_search(3);
   const CalibrationResult a = calibrate(sc, spec, 2), b = calibrate(sc, spec, 1);
   ASSERT_EQ(a.steps.size(), 3u);
   for (size_t i = 0; i < a.steps.size(); ++i) {
@@ -67,12 +77,8 @@ TEST(Calibration, SearchIsDeterministicAndNeverWorsensTheBest) {
 }
 
 TEST(Calibration, ATargetIsTheMeanOverTheReplications) {
-  scenarios::Scenario sc = test::short_scenario();
-  sc.protocol.dyads = 1;
-  CalibrationSpec spec;
-  spec.targets = {{"/predictors/1C/mean_time_s", 0.9, 0.05, 1.0}};
-  spec.parameters = {{"humans.start_mean.mean", 0.1}};
-  spec.evaluations = 1;
+  const scenarios::Scenario sc = one_dyad();
+  CalibrationSpec spec = crossing_time_search(1);
   spec.replications = 2;
   double sum = 0.0;
   for (int r = 0; r < 2; ++r) {
