@@ -44,6 +44,7 @@ std::string_view Human::mode() const {
     case State::kLeading: return "leading";
     case State::kFollowing: return "following";
     case State::kDone: return "done";
+    case State::kTrackingBranch: return "tracking branch";
   }
   return "?";
 }
@@ -65,6 +66,7 @@ void Human::move_to(int side, double t, const Observation& obs, double duration)
 
 double Human::intended_position(double t, const Screen& screen) {
   const PathSample ahead = screen.path(t + traits_.lead);
+  if (state_ == State::kTrackingBranch) return branch(ahead, side_);
   if (state_ == State::kLeading || state_ == State::kFollowing || state_ == State::kDone) {
     if (reach_ && !reach_->done(t)) return reach_->at(t);
     // Arrived, it holds its branch: at X_MAX until the branch has opened there (before and
@@ -95,7 +97,15 @@ double Human::act(const Observation& obs) {
         start_time_ = fork_ - kChoiceLead + draw;
         const Side told = screen.highlight(fork_ + 0.2);
         side_ = told == Side::kLeft ? -1 : told == Side::kRight ? 1 : 0;
-        if (side_ == 0 && !ctx_.told_alone) start_time_ += traits_.uninformed_wait;
+        if (ctx_.told_alone) {
+          // Alone, there is nobody to tell or to wait for: the subject picks its branch
+          // (its highlight, or either one without information) and tracks it as drawn,
+          // as it tracks a BODY part. The initiative process below is the dyad's.
+          if (side_ == 0) side_ = rng_.bernoulli(0.5) ? 1 : -1;
+          set_state(State::kTrackingBranch, told != Side::kNone ? "alone, informed" : "alone, no information: own choice");
+          break;
+        }
+        if (side_ == 0) start_time_ += traits_.uninformed_wait;
         set_state(State::kWaiting, side_ ? "choice ahead, informed" : "choice ahead, no information");
       }
       break;
@@ -152,6 +162,7 @@ double Human::act(const Observation& obs) {
       [[fallthrough]];
     }
     case State::kDone:
+    case State::kTrackingBranch:
       if (!screen.path(t).forked && t > fork_ + 0.5) {
         reach_.reset();
         set_state(State::kTrack, "choice over");
@@ -171,6 +182,7 @@ double Human::act(const Observation& obs) {
     const double seen_at = t - traits_.visual_delay;
     double target = under.forked ? 0.5 * (under.left + under.right) : under.centre;
     if (committed) target = seen_at < fork_ + 1.0 ? side_ * ctx_.x_max : branch(under, side_);
+    if (state_ == State::kTrackingBranch) target = branch(under, side_);
     correction_ += dt * (traits_.feedback_gain * (target - cursor) - kCorrectionLeak * correction_);
   }
 

@@ -19,7 +19,10 @@
 //   toward its side at once, and the yield rule settles the conflict. Without
 //   information (ONE) it waits longer for the partner, then picks a side. Under conflict
 //   it persists, or yields when the force it must push with stays above its yield force
-//   for its yield time (its assertiveness). Subjects told they are ALONE do not wait.
+//   for its yield time (its assertiveness).
+//   ALONE: the initiative process is the dyad's. A subject told it is alone has nobody to
+//   signal to or wait for: it picks its branch (its highlight, or either without
+//   information) and tracks it as drawn, as it tracks BODY.
 #pragma once
 
 #include <optional>
@@ -48,14 +51,15 @@ struct HumanTraits {
   double feedback_gain = 2.0;    // 1/s, [0, 10]: correction of the seen tracking error
   double start_mean = 0.70;      // s, [0.2, 1.5]: initiative start, from the CHOICE start (calibrated)
   double start_sd = 0.12;        // s, [0.01, 0.5]
-  double movement_time = 0.58;   // s, [0.2, 1.5]: minimum-jerk reach to a branch (calibrated)
-  double detect_fraction = 0.15; // [0.05, 0.9]: partner initiative seen as cursor travel / X_MAX (calibrated)
+  double movement_time = 0.50;   // s, [0.2, 1.5]: minimum-jerk reach to a branch (calibrated)
+  double detect_fraction = 0.25; // [0.05, 0.9]: partner initiative seen as cursor travel / X_MAX (calibrated)
   double detect_force = 0.6;     // N, [0.05, 3]: partner initiative felt: change of the handle force (calibrated)
-  double uninformed_wait = 0.70; // s, [0, 1.5]: extra wait for the partner without information (calibrated)
-  double yield_force = 1.2;      // N, [0.1, 5]: conflict: effort that makes it give way... (calibrated)
-  double yield_time = 0.8999999999999999;  // s, [0.02, 1]: ...when sustained this long
-                                          // (calibrated: 0.7 + 0.1 + 0.1, the search's value bit for bit)
-  double follow_time = 0.32;     // s, [0.1, 1.5] (calibrated): minimum-jerk catch-up when joining the partner's
+  double uninformed_wait = 0.5499999999999999;  // s, [0, 1.5]: extra wait for the partner without
+                                               // information (calibrated: 0.7 − 0.15, bit for bit)
+  double yield_force = 1.4;      // N, [0.1, 5]: conflict: effort that makes it give way... (calibrated)
+  double yield_time = 0.7999999999999999;  // s, [0.02, 1]: ...when sustained this long
+                                          // (calibrated: 0.7 + 0.1, the search's value bit for bit)
+  double follow_time = 0.40;     // s, [0.1, 1.5] (calibrated): minimum-jerk catch-up when joining the partner's
                                  // movement (or giving way to it): a correction toward a
                                  // target already under way, shorter than a planned reach
   double detect_speed = 0.03;    // m/s, [0.005, 0.5]: partner initiative seen as the cursor heading
@@ -77,7 +81,7 @@ class Human : public Agent {
   std::string_view mode() const override;
   std::string_view transition_cause() const override { return cause_; }
 
-  enum class State { kTrack, kWaiting, kLeading, kFollowing, kDone };
+  enum class State { kTrack, kWaiting, kLeading, kFollowing, kDone, kTrackingBranch };
   State state() const { return state_; }
   const HumanTraits& traits() const { return traits_; }
 

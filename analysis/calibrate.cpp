@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -50,6 +52,16 @@ double read(const nlohmann::ordered_json& summary, const std::string& pointer) {
 
 }  // namespace
 
+double CalibrationTarget::deviation(double simulated) const {
+  const double d = (simulated - value) / scale;
+  switch (bound) {
+    case Bound::kAtLeast: return std::min(d, 0.0);
+    case Bound::kAtMost: return std::max(d, 0.0);
+    case Bound::kValue: break;
+  }
+  return d;
+}
+
 CalibrationSpec load_calibration_spec(const std::filesystem::path& file) {
   YAML::Node root;
   try {
@@ -61,10 +73,20 @@ CalibrationSpec load_calibration_spec(const std::filesystem::path& file) {
   only_keys(root, file, "", {"targets", "parameters", "conditions", "evaluations", "replications"});
   CalibrationSpec s;
   for (const auto& t : root["targets"]) {
-    only_keys(t, file, "targets[].", {"summary", "value", "scale", "weight"});
+    only_keys(t, file, "targets[].", {"summary", "value", "at_least", "at_most", "scale", "weight"});
     CalibrationTarget c;
     c.summary = t["summary"].as<std::string>();
-    c.value = number(t["value"], file, "targets[].value");
+    using Bound = CalibrationTarget::Bound;
+    const std::array<std::pair<const char*, Bound>, 3> kinds = {
+        {{"value", Bound::kValue}, {"at_least", Bound::kAtLeast}, {"at_most", Bound::kAtMost}}};
+    int given = 0;
+    for (const auto& [name, bound] : kinds)
+      if (t[name]) {
+        ++given;
+        c.bound = bound;
+        c.value = number(t[name], file, std::string("targets[].") + name);
+      }
+    if (given != 1) bad(file, "targets[" + c.summary + "]: needs exactly one of value, at_least, at_most");
     if (t["scale"]) c.scale = number(t["scale"], file, "targets[].scale");
     if (t["weight"]) c.weight = number(t["weight"], file, "targets[].weight");
     if (!(c.scale > 0)) bad(file, "targets[" + c.summary + "].scale = " + format(c.scale) + ": must be > 0");
@@ -139,7 +161,7 @@ CalibrationResult calibrate(const scenarios::Scenario& start, const CalibrationS
       const CalibrationTarget& t = spec.targets[k];
       const double sim = sum[k] / spec.replications;  // NaN if undefined in any replication
       st.simulated.push_back(sim);
-      const double d = std::isfinite(sim) ? (sim - t.value) / t.scale : 10.0;  // undefined: a large penalty
+      const double d = std::isfinite(sim) ? t.deviation(sim) : 10.0;  // undefined: a large penalty
       st.loss += t.weight * d * d;
     }
     if (diverged) st.loss = INFINITY;

@@ -3,6 +3,8 @@
 // summary.json) with the paper's values and tolerances, and the scenario keys to tune with
 // their initial steps. Coordinate descent with step halving minimises
 //   loss = Σ weight · ((simulated − target) / scale)²
+// where a one-sided target (a significance finding: "t at least 4") costs nothing beyond
+// its bound.
 // over seeded runs of the protocol's HFOP and ALONE trials (or those the file names), each
 // target the mean of its figure over a fixed set of replications.
 // Everything is deterministic: the same files give the same path and result.
@@ -19,10 +21,16 @@
 namespace dyadsim::analysis {
 
 struct CalibrationTarget {
+  // kValue: the figure should equal `value`; kAtLeast / kAtMost: it should not fall below /
+  // rise above it (YAML: exactly one of value, at_least, at_most).
+  enum class Bound { kValue, kAtLeast, kAtMost };
   std::string summary;  // JSON pointer into summary.json, e.g. "/predictors/1C/accuracy"
-  double value = 0.0;   // the paper's value
+  double value = 0.0;   // the paper's value, or the bound
   double scale = 1.0;   // > 0: a deviation of one scale costs 1
   double weight = 1.0;  // >= 0
+  Bound bound = Bound::kValue;
+  // The signed deviation in scales that the loss squares: 0 on the allowed side of a bound.
+  double deviation(double simulated) const;
 };
 
 struct CalibrationParameter {

@@ -48,6 +48,24 @@ TEST(Calibration, BadTargetsFilesAreRejectedByKey) {
   EXPECT_THAT(load_error("targets: []\nparameters: []\n"), testing::HasSubstr("at least one target"));
   EXPECT_THAT(load_error(ok_target + "parameters: [{key: humans.start_mean.mean, step: 0.1}]\nreplications: 0\n"),
               testing::HasSubstr("replications = 0"));
+  EXPECT_THAT(load_error("targets: [{summary: /t_tests/1/t, value: 4, at_least: 4}]\n"
+                         "parameters: [{key: humans.start_mean.mean, step: 0.1}]\n"),
+              testing::HasSubstr("targets[/t_tests/1/t]: needs exactly one of value, at_least, at_most"));
+}
+
+TEST(Calibration, AOneSidedTargetCostsNothingBeyondItsBound) {
+  const std::string params = "parameters: [{key: humans.start_mean.mean, step: 0.1}]\n";
+  const CalibrationSpec s = load_calibration_spec(write_temp(
+      "dyadsim_cal_bounds.yaml", "targets: [{summary: /a, at_least: 4, scale: 2}, {summary: /b, at_most: -4, scale: 2},"
+                                 " {summary: /c, value: 4, scale: 2}]\n" + params));
+  ASSERT_EQ(s.targets.size(), 3u);
+  const CalibrationTarget &at_least = s.targets[0], &at_most = s.targets[1], &value = s.targets[2];
+  EXPECT_EQ(at_least.deviation(9.0), 0.0);
+  EXPECT_EQ(at_least.deviation(3.0), -0.5);
+  EXPECT_EQ(at_most.deviation(-9.0), 0.0);
+  EXPECT_EQ(at_most.deviation(-3.0), 0.5);
+  EXPECT_EQ(value.deviation(9.0), 2.5);  // two-sided
+  EXPECT_EQ(value.deviation(3.0), -0.5);
 }
 
 // A one-dyad protocol and a one-target, one-parameter search of `evaluations` steps.

@@ -194,6 +194,36 @@ TEST(Human, AloneTracksTheBodyPathWithAPlausibleError) {
   EXPECT_GT(rms, 0.0002);
 }
 
+TEST(Human, AloneTracksItsBranchAsDrawnInsteadOfTakingTheInitiative) {
+  // Told it is alone, a subject has nobody to signal to or wait for: it stays on the
+  // centre line until the fork and then follows its branch as the path draws it. (In a
+  // dyad it leaves about 0.3 s before the fork to take the initiative.)
+  const scenarios::Scenario sc = short_scenario();
+  const auto log = scenarios::run_trial(sc, scenarios::single_trial(1, Condition::kAlone), scenarios::make_agents(sc),
+                                        {.keep_samples = true});
+  ASSERT_TRUE(log.ok()) << log.diagnostics.what;
+  auto sample_at = [&](double t) {
+    return *std::min_element(log.samples.begin(), log.samples.end(), [t](const auto& a, const auto& b) {
+      return std::abs(a.time - t) < std::abs(b.time - t);
+    });
+  };
+  const double still = 0.2 * sc.task.x_max;  // the wander of BODY tracking stays within it
+  int forks = 0;
+  for (const auto& e : log.events) {
+    EXPECT_EQ(e.detail.find("waiting"), std::string::npos) << e.time << " " << e.detail;
+    if (e.kind != "fork") continue;
+    ++forks;
+    EXPECT_LT(std::abs(sample_at(e.time - 0.1).cursor[0]), still) << "fork at " << e.time;
+    const auto after = sample_at(e.time + 1.0);
+    const double branch = after.highlight[0] == scenarios::Highlight::kLeft    ? after.path.left
+                          : after.highlight[0] == scenarios::Highlight::kRight ? after.path.right
+                          : after.cursor[0] < 0                                ? after.path.left
+                                                                               : after.path.right;
+    EXPECT_LT(std::abs(after.cursor[0] - branch), 0.005) << "fork at " << e.time;
+  }
+  EXPECT_EQ(forks, 3);
+}
+
 TEST(Human, TheMoreAssertiveSubjectWinsConflictsMoreOften) {
   // Two humans told opposite sides (OPPO) in HFOP, same start times, one far more
   // assertive (yields only to 3 N over 0.6 s) than the other (0.3 N over 0.1 s).

@@ -1,7 +1,8 @@
 # Calibration targets for the synthetic human population (dyadsim calibrate).
-# Each target is a figure of summary.json (a JSON pointer) with the paper's value; a
-# deviation of one `scale` costs 1 (times `weight`). The parameters are scenario keys with
-# the first step of the search. Only HFOP and ALONE trials run: the human-human findings.
+# Each target is a figure of summary.json (a JSON pointer) with the paper's value (or a
+# bound: at_least, at_most); a deviation of one `scale` costs 1 (times `weight`). The
+# parameters are scenario keys with the first step of the search. Only HFOP and ALONE
+# trials run: the human-human findings.
 targets:
   - {summary: /predictors/1C/accuracy, value: 0.9423, scale: 0.03}     # Table I
   - {summary: /predictors/1C/mean_time_s, value: 0.899, scale: 0.05}   # Table I
@@ -14,18 +15,19 @@ targets:
   - {summary: /predictors/XM/accuracy, value: 0.7409, scale: 0.08, weight: 0.5}
   - {summary: /predictors/SRMS/accuracy, value: 0.5343, scale: 0.08, weight: 0.5}
   # Tables II and III and the start times give significance marks, not values: the targets
-  # are Student's t statistics (summary.json /t_tests, in the order of summary.cpp) a little
-  # beyond the paper's significance with this protocol's sample sizes. HFOP has about 37
-  # choices per decision type (df ≈ 72): p < 0.005 needs |t| > 2.9, so the target is 4.
-  # ALONE vs HFOP (df ≈ 110) and the paired start times (≈ 110 pairs): p < 0.001 needs
-  # |t| > 3.4, so the target is 4.5. "No difference" findings target t = 0.
+  # are Student's t statistics (summary.json /t_tests, in the order of summary.cpp), bounds
+  # a little beyond the paper's significance with this protocol's sample sizes (one seed's
+  # t varies by about ±1). HFOP has about 37 choices per decision type (df ≈ 72): p < 0.005
+  # needs |t| > 2.9, so the bound is 4. ALONE vs HFOP (df ≈ 110) and the paired start
+  # times (≈ 110 pairs): p < 0.001 needs |t| > 3.4, so the bound is 4.5. A finding beyond
+  # its bound costs nothing. "No difference" findings target t = 0.
   - {summary: /t_tests/0/t, value: 0.0, scale: 1.5, weight: 0.5}      # HFOP SAME ~ ONE
-  - {summary: /t_tests/1/t, value: 4.0, scale: 1.5}                   # HFOP SAME > OPPO **
-  - {summary: /t_tests/2/t, value: 4.0, scale: 1.5}                   # HFOP ONE > OPPO **
-  - {summary: /t_tests/9/t, value: 4.5, scale: 1.5}                   # SAME: ALONE > HFOP **
-  - {summary: /t_tests/12/t, value: 4.5, scale: 1.5}                  # ONE: ALONE > HFOP **
-  - {summary: /t_tests/15/t, value: 4.5, scale: 1.5}                  # OPPO: ALONE > HFOP **
-  - {summary: /start_times/HFOP/t, value: -4.5, scale: 1.5}           # leader < follower
+  - {summary: /t_tests/1/t, at_least: 4.0, scale: 1.5}                # HFOP SAME > OPPO **
+  - {summary: /t_tests/2/t, at_least: 4.0, scale: 1.5}                # HFOP ONE > OPPO **
+  - {summary: /t_tests/9/t, at_least: 4.5, scale: 1.5}                # SAME: ALONE > HFOP **
+  - {summary: /t_tests/12/t, at_least: 4.5, scale: 1.5}               # ONE: ALONE > HFOP **
+  - {summary: /t_tests/15/t, at_least: 4.5, scale: 1.5}               # OPPO: ALONE > HFOP **
+  - {summary: /start_times/HFOP/t, at_most: -4.5, scale: 1.5}         # leader < follower
 parameters:
   - {key: humans.start_mean.mean, step: 0.08}
   - {key: humans.movement_time.mean, step: 0.08}
