@@ -3,10 +3,9 @@
 // summary.json) with the paper's values and tolerances, and the scenario keys to tune with
 // their initial steps. Coordinate descent with step halving minimises
 //   loss = Σ weight · ((simulated − target) / scale)²
-// where a one-sided target (a significance finding: "t at least 4") costs nothing beyond
-// its bound.
 // over seeded runs of the protocol's HFOP and ALONE trials (or those the file names), each
-// target the mean of its figure over a fixed set of replications.
+// target the mean of its figure over a fixed set of replications. A one-sided target (a
+// significance finding: "t at least 4") costs nothing beyond its bound.
 // Everything is deterministic: the same files give the same path and result.
 #pragma once
 
