@@ -2,8 +2,9 @@
 add_library(dyadsim_agents
   scripted.cpp
   human.cpp
+  partner_estimate.cpp
   population.cpp
   robot.cpp
   robot_machine.cpp
 )
-target_link_libraries(dyadsim_agents PUBLIC dyadsim_controllers)
+target_link_libraries(dyadsim_agents PUBLIC dyadsim_controllers Eigen3::Eigen)

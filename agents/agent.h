@@ -15,6 +15,14 @@ namespace dyadsim::agents {
 
 enum class Side { kNone, kLeft, kRight };
 
+// The CHOICE's timing, as the subjects were told it and as the task draws it (paper: "a
+// straight line lasting one second, followed by a fork"). The task owns it
+// (scenarios/task.h, task.choice_straight and task.fork_transition); every screen passes it on.
+struct ChoiceGeometry {
+  double straight = 1.0;         // s: the centre line from the CHOICE start to the fork
+  double fork_transition = 0.2;  // s: the branches open from the centre to ∓X_MAX
+};
+
 // The path as drawn at one screen row.
 struct PathSample {
   double centre = 0.0;  // m, the path when not forked
@@ -35,6 +43,7 @@ class Screen {
   virtual PathSample path(double t) const = 0;
   // The branch this subject's screen highlights at row t (kNone when nothing is).
   virtual Side highlight(double t) const = 0;
+  virtual ChoiceGeometry choice_geometry() const = 0;
 };
 
 struct Observation {

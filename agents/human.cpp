@@ -9,15 +9,9 @@ namespace dyadsim::agents {
 
 namespace {
 
-constexpr double kChoiceLead = 1.0;       // s: the CHOICE starts 1 s before the fork (paper)
 constexpr double kCorrectionLeak = 1.0;   // 1/s: the visual correction forgets slowly
 constexpr double kForkRescan = 0.1;       // s: how often to look for a fork when none is visible
 constexpr double kWanderTime = 0.3;       // s: correlation time of the intent's wander
-// Touch adapts: a steady force fades from perception (slowly adapting afferents still
-// decay over a fraction of a second), so a partner's initiative is felt as a change of the
-// handle force against its recent level, not against its level at the CHOICE start. This
-// keeps the partners' slow tug of BODY tracking from reading as an initiative.
-constexpr double kForceAdaptation = 0.5;  // s: time constant of that recent level
 // Under conflict, "the cursor comes its way" is judged on the seen cursor's speed over the
 // last kMotionWindow: more than kComingSpeed toward its side (twice the cursor's BODY
 // wander, a fifth of the peak speed of a half-second reach, 1.875·25 mm / 0.5 s) counts as
@@ -35,7 +29,13 @@ Human::Human(const HumanTraits& traits, const HumanContext& ctx, sim::Stream rng
       rng_(rng),
       seen_cursor_(traits.visual_delay, ctx.dt),
       seen_cursor_before_(traits.visual_delay + kMotionWindow, ctx.dt),
-      felt_force_(traits.haptic_delay, ctx.dt) {}
+      felt_force_(traits.haptic_delay, ctx.dt),
+      felt_hand_(traits.haptic_delay, ctx.dt),
+      // The partner is assumed to reach like the subject itself: the goal's acceleration
+      // is of the order of the peak of a minimum-jerk reach over X_MAX in its own
+      // movement time, 10/√3 · X_MAX / T².
+      partner_(traits.stiffness, traits.force_acuity,
+               10.0 / std::sqrt(3.0) * ctx.x_max / (traits.movement_time * traits.movement_time), ctx.dt) {}
 
 std::string_view Human::mode() const {
   switch (state_) {
@@ -68,12 +68,34 @@ double Human::intended_position(double t, const Screen& screen) {
   const PathSample ahead = screen.path(t + traits_.lead);
   if (state_ == State::kTrackingBranch) return branch(ahead, side_);
   if (state_ == State::kLeading || state_ == State::kFollowing || state_ == State::kDone) {
-    if (reach_ && !reach_->done(t)) return reach_->at(t);
+    if (reach_ && !reach_->done(t)) {
+      // A follower goes with its partner: it aims at least as far as the partner's
+      // estimated goal (up to its branch), so it does not hold back a partner who is
+      // faster than its own catch-up reach (Takagi et al. 2017: partners move toward the
+      // goal they estimate for each other).
+      if (state_ != State::kFollowing) return reach_->at(t);
+      const double partner = std::clamp(side_ * partner_goal_now(), 0.0, ctx_.x_max);
+      return side_ * std::max(side_ * reach_->at(t), partner);
+    }
     // Arrived, it holds its branch: at X_MAX until the branch has opened there (before and
     // during the opening, as the visual correction below), then the branch as drawn.
-    return t + traits_.lead < fork_ + 1.0 ? side_ * ctx_.x_max : branch(ahead, side_);
+    return t + traits_.lead < fork_ + screen.choice_geometry().fork_transition ? side_ * ctx_.x_max
+                                                                              : branch(ahead, side_);
   }
-  return ahead.forked ? 0.5 * (ahead.left + ahead.right) : ahead.centre;  // undecided: between the branches
+  const double centre = ahead.forked ? 0.5 * (ahead.left + ahead.right) : ahead.centre;
+  // Waiting without information, the subject has no goal of its own: it goes where it
+  // estimates the partner wants to go (within the branches), so it does not resist a
+  // partner who knows the way. Informed, it holds the centre until it decides.
+  if (state_ == State::kWaiting && side_ == 0)
+    return centre + std::clamp(partner_goal_now() - centre, -ctx_.x_max, ctx_.x_max);
+  return centre;  // undecided: between the branches
+}
+
+// The estimate is of the partner's goal a haptic delay ago; the subject's command takes an
+// activation time to act. A forward model bridges both (Miall & Wolpert 1996): the goal
+// extrapolated by its estimated velocity over the subject's own delays.
+double Human::partner_goal_now() const {
+  return partner_.goal() + partner_.goal_velocity() * (traits_.haptic_delay + traits_.activation_tau);
 }
 
 double Human::act(const Observation& obs) {
@@ -81,21 +103,25 @@ double Human::act(const Observation& obs) {
   const Screen& screen = *obs.screen;
   const double cursor = seen_cursor_.push(obs.cursor);
   const double cursor_before = seen_cursor_before_.push(obs.cursor);  // the same, kMotionWindow earlier
-  const double felt = felt_force_.push(obs.handle_force);
+  // Touch: the force on the finger, with the noise of force perception, and the hand's
+  // own position, both through the haptic delay; from them, the partner's goal.
+  const double felt = felt_force_.push(obs.handle_force + traits_.force_acuity * rng_.normal());
+  const double felt_hand = felt_hand_.push(obs.hand_position);
+  if (!ctx_.told_alone) partner_.update(felt_hand, felt);
 
   switch (state_) {
     case State::kTrack: {
-      // Look for the next fork on the screen; the CHOICE starts 1 s before it.
+      // Look for the next fork on the screen; the CHOICE starts the straight part before it.
+      const ChoiceGeometry choice = screen.choice_geometry();
       if (fork_ <= t && std::fmod(t, kForkRescan) < dt) {
         const std::optional<double> f = next_fork(screen, t);
         fork_ = f && *f > t ? *f : 0.0;
       }
-      if (fork_ > t && t >= fork_ - kChoiceLead) {
+      if (fork_ > t && t >= fork_ - choice.straight) {
         cursor_at_start_ = cursor;
-        felt_level_ = felt;
         const double draw = std::max(0.05, rng_.normal(traits_.start_mean, traits_.start_sd));
-        start_time_ = fork_ - kChoiceLead + draw;
-        const Side told = screen.highlight(fork_ + 0.2);
+        start_time_ = fork_ - choice.straight + draw;
+        const Side told = screen.highlight(fork_ + 0.5 * choice.fork_transition);  // a row inside the fork
         side_ = told == Side::kLeft ? -1 : told == Side::kRight ? 1 : 0;
         if (ctx_.told_alone) {
           // Alone, there is nobody to tell or to wait for: the subject picks its branch
@@ -111,36 +137,24 @@ double Human::act(const Observation& obs) {
       break;
     }
     case State::kWaiting: {
-      // Partner initiative, seen on the cursor or felt through the handle: its side.
-      const double moved = cursor - cursor_at_start_;
-      int partner = 0;
-      bool partner_seen = false;
-      std::string_view how;
-      const double speed = (cursor - cursor_before) / kMotionWindow;  // seen cursor speed
-      if (!ctx_.told_alone && (std::abs(moved) > traits_.detect_fraction * ctx_.x_max ||
-                               (std::abs(speed) > traits_.detect_speed && moved * speed > 0))) {
-        partner = moved > 0 ? 1 : -1;
-        partner_seen = true;
-        how = "partner initiative seen";
-      } else if (!ctx_.told_alone && std::abs(felt - felt_level_) > traits_.detect_force) {
-        // A pull by the partner shows as a change of the force it holds the handle with.
-        partner = felt > felt_level_ ? -1 : 1;
-        how = "partner initiative felt";
-      }
-      felt_level_ += dt / kForceAdaptation * (felt - felt_level_);
-      if (partner != 0 && (side_ == 0 || partner == side_)) {
-        // The partner goes where it would go, or it has no information: it joins the
-        // movement under way with a quick catch-up reach.
+      // Partner initiative: its estimated goal has left the centre line, and goes beyond
+      // where the subject itself aims (a partner that only follows the subject's own
+      // wander is not taking an initiative). Without information the subject aims where
+      // the partner goes, so then only the centre line counts.
+      const double centre = screen.path(t).centre, goal_now = partner_.goal();
+      const double off_centre = goal_now - centre, off_own = goal_now - (side_ == 0 ? centre : intent_);
+      const double goal = off_centre * off_own <= 0.0 ? 0.0 : std::abs(off_centre) < std::abs(off_own) ? off_centre : off_own;
+      const int partner = std::abs(goal) > traits_.detect_fraction * ctx_.x_max ? (goal > 0 ? 1 : -1) : 0;
+      if (partner != 0) {
+        // The partner took the initiative before the subject did: it joins the movement
+        // under way with a quick catch-up reach, also against its own highlight. The first
+        // to move decides (the paper's 1C predicts the dyad's choice); conflicts arise when
+        // both have started before either notices the other, and the yield rule settles them.
         move_to(partner, t, obs, traits_.follow_time);
-        set_state(State::kFollowing, how);
-      } else if (partner_seen) {
-        // The cursor goes against what its screen shows: it insists on its side at once.
-        // The conflict is settled by the yield rule below, not by who saw whom. A push
-        // only felt against its side is not acted upon (force alone is ambiguous: its own
-        // intent's wander changes it too); its impedance resists it meanwhile.
-        move_to(side_, t, obs, traits_.movement_time);
-        set_state(State::kLeading, "partner initiative seen against own side: insists");
-      } else if (t >= start_time_) {  // (also when a push was felt against its side)
+        set_state(State::kFollowing, side_ == 0         ? "partner initiative, no information"
+                                     : partner == side_ ? "partner initiative, own side"
+                                                        : "partner initiative against own side: gives way");
+      } else if (t >= start_time_) {
         const bool informed = side_ != 0;
         move_to(informed ? side_ : (rng_.bernoulli(0.5) ? 1 : -1), t, obs, traits_.movement_time);
         set_state(State::kLeading, informed ? "start time" : "no information: own choice");
@@ -163,7 +177,7 @@ double Human::act(const Observation& obs) {
     }
     case State::kDone:
     case State::kTrackingBranch:
-      if (!screen.path(t).forked && t > fork_ + 0.5) {
+      if (!screen.path(t).forked && t > fork_) {
         reach_.reset();
         set_state(State::kTrack, "choice over");
       }
@@ -178,10 +192,11 @@ double Human::act(const Observation& obs) {
     const bool committed = state_ == State::kLeading || state_ == State::kFollowing || state_ == State::kDone;
     // Committed, it aims at its branch: where the branch will be, from the commitment (also
     // before the fork: it does not pull back to the centre line it has left on purpose) to
-    // the first second after the fork, the branch itself afterwards (hold and merge).
+    // the end of the fork's opening, the branch itself afterwards (hold and merge).
     const double seen_at = t - traits_.visual_delay;
     double target = under.forked ? 0.5 * (under.left + under.right) : under.centre;
-    if (committed) target = seen_at < fork_ + 1.0 ? side_ * ctx_.x_max : branch(under, side_);
+    if (committed)
+      target = seen_at < fork_ + screen.choice_geometry().fork_transition ? side_ * ctx_.x_max : branch(under, side_);
     if (state_ == State::kTrackingBranch) target = branch(under, side_);
     correction_ += dt * (traits_.feedback_gain * (target - cursor) - kCorrectionLeak * correction_);
   }
@@ -192,8 +207,8 @@ double Human::act(const Observation& obs) {
   // Exact discretization of an Ornstein-Uhlenbeck wander of SD intent_noise.
   const double a = std::exp(-dt / kWanderTime);
   wander_ = a * wander_ + traits_.intent_noise * std::sqrt(1.0 - a * a) * rng_.normal();
-  const double intent = intended_position(t, screen) + correction_ + wander_;
-  equilibrium_ += (1.0 - std::exp(-dt / traits_.activation_tau)) * (intent - equilibrium_);
+  intent_ = intended_position(t, screen) + correction_ + wander_;
+  equilibrium_ += (1.0 - std::exp(-dt / traits_.activation_tau)) * (intent_ - equilibrium_);
   double f = std::clamp(traits_.stiffness * (equilibrium_ - obs.hand_position), -traits_.force_limit,
                         traits_.force_limit);
   f += (traits_.noise_floor + traits_.noise_fraction * std::abs(f)) * rng_.normal();

@@ -30,6 +30,7 @@
 
 #include "agents/agent.h"
 #include "agents/delay_line.h"
+#include "agents/partner_estimate.h"
 #include "sim/random.h"
 
 namespace dyadsim::agents {
@@ -52,8 +53,10 @@ struct HumanTraits {
   double start_mean = 0.70;      // s, [0.2, 1.5]: initiative start, from the CHOICE start (calibrated)
   double start_sd = 0.12;        // s, [0.01, 0.5]
   double movement_time = 0.50;   // s, [0.2, 1.5]: minimum-jerk reach to a branch (calibrated)
-  double detect_fraction = 0.25; // [0.05, 0.9]: partner initiative seen as cursor travel / X_MAX (calibrated)
-  double detect_force = 0.6;     // N, [0.05, 3]: partner initiative felt: change of the handle force (calibrated)
+  double detect_fraction = 0.25; // [0.05, 0.9]: partner initiative: its estimated goal this far
+                                 // off the centre line, as a fraction of X_MAX (calibrated)
+  double force_acuity = 0.08;    // N, [0.01, 0.5]: SD of the felt force's perceptual noise; force
+                                 // JNDs are 5-10 % of 0.5-1.5 N (Jones 1989; Pang, Tan & Durlach 1991)
   double uninformed_wait = 0.5499999999999999;  // s, [0, 1.5]: extra wait for the partner without
                                                // information (calibrated: 0.7 − 0.15, bit for bit)
   double yield_force = 1.4;      // N, [0.1, 5]: conflict: effort that makes it give way... (calibrated)
@@ -62,9 +65,6 @@ struct HumanTraits {
   double follow_time = 0.40;     // s, [0.1, 1.5] (calibrated): minimum-jerk catch-up when joining the partner's
                                  // movement (or giving way to it): a correction toward a
                                  // target already under way, shorter than a planned reach
-  double detect_speed = 0.03;    // m/s, [0.005, 0.5]: partner initiative seen as the cursor heading
-                                 // off (seen speed over 50 ms, away from where it was): well
-                                 // above the BODY wander of the cursor (≈ 10 mm/s)
 };
 
 struct HumanContext {
@@ -102,23 +102,25 @@ class Human : public Agent {
   };
   void move_to(int side, double t, const Observation& obs, double duration);
   double intended_position(double t, const Screen& screen);
+  double partner_goal_now() const;  // m
 
   HumanTraits traits_;
   HumanContext ctx_;
   sim::Stream rng_;
-  DelayLine seen_cursor_, seen_cursor_before_, felt_force_;
+  DelayLine seen_cursor_, seen_cursor_before_, felt_force_, felt_hand_;
+  PartnerEstimate partner_;      // the partner's goal, from touch (partner_estimate.h)
   State state_ = State::kTrack;
   std::string_view cause_;
   // The current choice.
   double fork_ = 0.0;             // s, fork row time
   double start_time_ = 0.0;       // s, own initiative time (absolute)
   double cursor_at_start_ = 0.0;  // m, seen cursor at the CHOICE start
-  double felt_level_ = 0.0;       // N, the recent level of the felt force (adapted to)
   int side_ = 0;                  // −1, +1 once committed
   std::optional<Reach> reach_;
   double yield_timer_ = 0.0;      // s above the yield force
   // Motor state.
   double correction_ = 0.0;       // m, integrated visual correction
+  double intent_ = 0.0;           // m, the intended position (the neural command), last tick
   double equilibrium_ = 0.0;      // m, the activated intent: the hand's equilibrium point
   double wander_ = 0.0;           // m, intent noise (Ornstein-Uhlenbeck)
   double force_ = 0.0;            // N, at the handle

@@ -26,12 +26,11 @@ const std::array<TraitInfo, kTraitCount>& trait_table() {
       {"start_sd", &HumanTraits::start_sd, 0.01, 0.5, 0.15 * 0.12},
       {"movement_time", &HumanTraits::movement_time, 0.2, 1.5, 0.15 * 0.65},
       {"detect_fraction", &HumanTraits::detect_fraction, 0.05, 0.9, 0.15 * 0.3},
-      {"detect_force", &HumanTraits::detect_force, 0.05, 3.0, 0.15 * 0.25},
       {"uninformed_wait", &HumanTraits::uninformed_wait, 0.0, 1.5, 0.15 * 0.35},
       {"yield_force", &HumanTraits::yield_force, 0.1, 5.0, 0.15 * 1.0},
       {"yield_time", &HumanTraits::yield_time, 0.02, 1.0, 0.15 * 0.3},
-      {"follow_time", &HumanTraits::follow_time, 0.1, 1.5, 0.15 * 0.25},  // added last: earlier
-      {"detect_speed", &HumanTraits::detect_speed, 0.005, 0.5, 0.15 * 0.03},  // traits keep their draws
+      {"follow_time", &HumanTraits::follow_time, 0.1, 1.5, 0.15 * 0.25},
+      {"force_acuity", &HumanTraits::force_acuity, 0.01, 0.5, 0.15 * 0.08},
   }};
   return t;
 }

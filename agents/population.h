@@ -25,7 +25,7 @@ struct TraitInfo {
   double min, max;  // the trait's plausible range (units of the field)
   double default_sd;  // between-subject SD of the default population (units of the field)
 };
-inline constexpr int kTraitCount = 21;
+inline constexpr int kTraitCount = 20;
 const std::array<TraitInfo, kTraitCount>& trait_table();
 
 struct PopulationParams {

@@ -40,7 +40,6 @@ void RobotParams::validate() const {
   require(fin(hold_time_s) && hold_time_s >= 0, "hold_time_s", hold_time_s, "finite and >= 0");
   require(fin(initiative_fraction) && initiative_fraction > 0 && initiative_fraction <= 1, "initiative_fraction",
           initiative_fraction, "in (0, 1]");
-  require(fin(choice_lead_s) && choice_lead_s > 0, "choice_lead_s", choice_lead_s, "finite and > 0");
   require(fin(start_time_mean_s) && start_time_mean_s >= 0, "start_time_mean_s", start_time_mean_s,
           "finite and >= 0");
   require(fin(start_time_sd_s) && start_time_sd_s >= 0, "start_time_sd_s", start_time_sd_s, "finite and >= 0");
@@ -71,7 +70,8 @@ void Robot::go(RobotCause cause) {
 
 double Robot::act(const Observation& obs) {
   const Screen& screen = *obs.screen;
-  if (state_ == RobotState::kBody && screen.path(obs.time + p_.choice_lead_s).forked) begin_choice(obs);
+  if (state_ == RobotState::kBody && screen.path(obs.time + screen.choice_geometry().straight).forked)
+    begin_choice(obs);
   if (state_ != RobotState::kBody) update_choice(obs);
 
   desired_ = desired_at(screen, obs.time);
@@ -88,8 +88,9 @@ double Robot::act(const Observation& obs) {
 void Robot::begin_choice(const Observation& obs) {
   const Screen& screen = *obs.screen;
   Choice c;
-  c.fork = next_fork(screen, obs.time).value_or(obs.time + p_.choice_lead_s);
-  c.start = c.fork - p_.choice_lead_s;
+  const double straight = screen.choice_geometry().straight;
+  c.fork = next_fork(screen, obs.time).value_or(obs.time + straight);
+  c.start = c.fork - straight;
   c.cursor0 = obs.cursor;
   const PathSample at_fork = screen.path(c.fork);
   c.left = at_fork.left;

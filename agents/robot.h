@@ -9,7 +9,8 @@
 //
 //  - BODY: it follows the path (previewed lead_s ahead) through an impedance of lowered
 //    stiffness, not to feel "too perfect to be human".
-//  - CHOICE starts when a fork is choice_lead_s ahead (the 1 s straight before it). The
+//  - CHOICE starts when a fork is the CHOICE's straight part ahead (1 s; the screen's
+//    choice_geometry, from the task). The
 //    robot draws its movement start, N(start_time_mean_s, start_time_sd_s) clamped at 0,
 //    from the CHOICE start; its side is its highlight, or (ONE, uninformed) a fair coin
 //    with one_extra_delay_s added to the start. It waits, holding the path.
@@ -48,8 +49,6 @@ struct RobotParams {
   double hold_time_s = 0.2;           // s, ≥ 0: ΔT_th, the force condition held without a break (paper)
   double initiative_fraction = 0.3;   // (0, 1]: human initiative = cursor moved by this fraction
                                       // of the distance from its CHOICE-start position to the branch (paper: 30 %)
-  double choice_lead_s = 1.0;         // s, > 0: the CHOICE starts this long before the fork (paper: 1 s
-                                      // straight); with the fork transition it must fit the screen preview
   // Movement start from the CHOICE start ~ N(mean, sd), clamped at 0 (paper: fitted to the
   // human data). Placeholders (a plausible human start) until fitted from simulated HFOP leaders.
   double start_time_mean_s = 0.75;    // s, ≥ 0, placeholder
@@ -77,7 +76,6 @@ void visit_robot_params(P& p, V&& v) {
   v("force_threshold_N", p.force_threshold_N, "> 0; paper");
   v("hold_time_s", p.hold_time_s, ">= 0; paper");
   v("initiative_fraction", p.initiative_fraction, "(0, 1]; paper");
-  v("choice_lead_s", p.choice_lead_s, "> 0; paper (1 s straight before the fork)");
   v("start_time_mean_s", p.start_time_mean_s, ">= 0; placeholder until fitted to human data");
   v("start_time_sd_s", p.start_time_sd_s, ">= 0; placeholder until fitted to human data");
   v("one_extra_delay_s", p.one_extra_delay_s, ">= 0; ours (paper: a later start)");
@@ -117,7 +115,7 @@ class Robot : public Agent {
 
  private:
   struct Choice {
-    double start = 0.0;      // s, CHOICE start = fork − choice_lead_s
+    double start = 0.0;      // s, CHOICE start = fork − the straight part
     double fork = 0.0;       // s, row time of the fork
     double move_time = 0.0;  // s, the robot's own movement start
     double cursor0 = 0.0;    // m, cursor at the CHOICE start

@@ -18,7 +18,7 @@ namespace dyadsim::agents {
 enum class RobotState { kBody, kWaiting, kLeader, kFollower };
 
 enum class RobotCause {
-  kForkAhead,                // the CHOICE starts: a fork is choice_lead_s ahead on the screen
+  kForkAhead,                // the CHOICE starts: a fork is the CHOICE's straight part ahead on the screen
   kStartTime,                // the drawn start time came before any human initiative
   kHumanInitiativeSameSide,  // the cursor left its CHOICE-start position toward the robot's side
   kHumanInitiativeOtherSide, // ... toward the other side

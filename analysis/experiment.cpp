@@ -45,30 +45,61 @@ Experiment run_experiment(const scenarios::Scenario& sc, const scenarios::AgentF
 
 namespace dyadsim::analysis {
 
-RobotFit fit_robot_start(const std::vector<ChoiceRecord>& records, const scenarios::Scenario& sc) {
-  std::vector<double> leaders;
-  for (const ChoiceRecord& r : records)
-    if (r.condition == controllers::Condition::kHfop && (sc.analysis.include_training || !r.training) && r.leader >= 0 &&
-        std::isfinite(r.start_time[r.leader]))
-      leaders.push_back(r.start_time[r.leader]);
-  RobotFit f;
-  f.n = static_cast<int>(leaders.size());
-  if (f.n < 2)
-    throw std::invalid_argument("robot fit: " + std::to_string(f.n) +
-                                " HFOP leader(s) with a start time, 2 needed: more dyads or choices, or --no-robot-fit");
-  const Summary s = summarize(leaders);
-  f.leader_mean_s = s.mean;
-  f.leader_sd_s = s.sd;
-  // Min-jerk s(u) = 10u³ − 15u⁴ + 6u⁵ reaches the initiative fraction at u*: bisection.
-  const double frac = sc.analysis.initiative_fraction;
+namespace {
+
+// The fraction u of a minimum-jerk reach's duration at which it has covered `frac` of its
+// distance: s(u) = 10u³ − 15u⁴ + 6u⁵ = frac, by bisection (s is increasing on [0, 1]).
+double min_jerk_time_fraction(double frac) {
   double lo = 0.0, hi = 1.0;
   for (int i = 0; i < 60; ++i) {
     const double u = 0.5 * (lo + hi);
     (u * u * u * (10 - 15 * u + 6 * u * u) < frac ? lo : hi) = u;
   }
-  f.onset_offset_s = 0.5 * (lo + hi) * sc.robot.movement_time_s;
+  return 0.5 * (lo + hi);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const scenarios::Scenario& sc) {
+  const double u_start = min_jerk_time_fraction(sc.analysis.initiative_fraction);
+  const double u_done = min_jerk_time_fraction(sc.analysis.completion_fraction);
+  const double x_done = sc.analysis.completion_fraction * sc.task.x_max;
+  std::vector<double> leaders, reaches;
+  for (const ChoiceRecord& r : records) {
+    if (r.condition != controllers::Condition::kHfop || (r.training && !sc.analysis.include_training) || r.leader < 0)
+      continue;
+    const int l = r.leader;
+    if (r.told[l] == 0 || r.told[l] != r.chosen || !std::isfinite(r.start_time[l])) continue;
+    leaders.push_back(r.start_time[l]);
+    // The leader's own handle reaching the completion threshold, after its start.
+    const std::vector<double>& x = r.window.position[l];
+    for (size_t k = 0; k < x.size(); ++k)
+      if (r.window.time(k) > r.start_time[l] && x[k] * r.chosen >= x_done) {
+        reaches.push_back((r.window.time(k) - r.start_time[l]) / (u_done - u_start));
+        break;
+      }
+  }
+  RobotFit f;
+  f.n = static_cast<int>(leaders.size());
+  f.reaches = static_cast<int>(reaches.size());
+  if (f.n < 2 || f.reaches < 1)
+    throw std::invalid_argument("robot fit: " + std::to_string(f.n) + " informed HFOP leader(s) with a start time and " +
+                                std::to_string(f.reaches) +
+                                " with a completed reach, 2 and 1 needed: more dyads or choices, or --no-robot-fit");
+  const Summary s = summarize(leaders);
+  f.leader_mean_s = s.mean;
+  f.leader_sd_s = s.sd;
+  f.movement_time_s = median(reaches);
+  f.onset_offset_s = u_start * f.movement_time_s;
   f.start_time_mean_s = std::max(0.0, f.leader_mean_s - f.onset_offset_s);
   f.start_time_sd_s = f.leader_sd_s;
+  f.choice_stiffness_N_m = sc.humans["stiffness"].mean;
   return f;
 }
 
@@ -92,9 +123,9 @@ Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, in
   Reproduction r;
   r.scenario = sc;
   if (phase.fit_robot) {
-    // Fitted here, not in the human phase: the onset offset depends on this cell's
-    // robot.movement_time_s.
-    r.fit = fit_robot_start(phase.experiment.records, sc);
+    r.fit = fit_robot(phase.experiment.records, sc);
+    r.scenario.robot.movement_time_s = r.fit.movement_time_s;
+    r.scenario.robot.choice_stiffness_N_m = r.fit.choice_stiffness_N_m;
     r.scenario.robot.start_time_mean_s = r.fit.start_time_mean_s;
     r.scenario.robot.start_time_sd_s = r.fit.start_time_sd_s;
     r.scenario.validate();
@@ -118,9 +149,12 @@ Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, in
   s["robot_fit"] = phase.fit_robot ? nlohmann::ordered_json{{"from_hfop_leaders", fit.n},
                                                             {"leader_start_mean_s", fit.leader_mean_s},
                                                             {"leader_start_sd_s", fit.leader_sd_s},
+                                                            {"reaches", fit.reaches},
+                                                            {"movement_time_s", fit.movement_time_s},
                                                             {"onset_offset_s", fit.onset_offset_s},
                                                             {"start_time_mean_s", fit.start_time_mean_s},
-                                                            {"start_time_sd_s", fit.start_time_sd_s}}
+                                                            {"start_time_sd_s", fit.start_time_sd_s},
+                                                            {"choice_stiffness_N_m", fit.choice_stiffness_N_m}}
                                    : nlohmann::ordered_json(nullptr);
   r.findings = check_findings(s);
   return r;

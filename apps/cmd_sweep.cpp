@@ -75,6 +75,12 @@ void add_sweep_command(CLI::App& app) {
     const scenarios::Scenario base = o->scenario.resolve();
     std::vector<Axis> axes;
     for (const std::string& g : o->grid) axes.push_back(parse_axis(g));
+    // Every cell fits the robot from its humans: a fitted key would be overwritten.
+    for (const Axis& a : axes)
+      for (std::string_view fitted : analysis::kRobotFittedKeys)
+        if (a.key == fitted)
+          throw std::invalid_argument("--grid " + a.key + ": this key is fitted from the simulated HFOP leaders in every "
+                                      "cell (docs/robot.md), so a grid over it would not change the robot");
     // The cells: the cartesian product, the last axis fastest.
     std::vector<std::vector<std::string>> cells{{}};
     for (const Axis& a : axes) {

@@ -25,6 +25,9 @@ class TaskScreen : public agents::Screen {
   double preview_horizon() const override { return horizon_; }
   agents::PathSample path(double t) const override;
   agents::Side highlight(double t) const override;
+  agents::ChoiceGeometry choice_geometry() const override {
+    return {.straight = task_->params().choice_straight, .fork_transition = task_->params().fork_transition};
+  }
 
  private:
   const Task* task_;

@@ -17,6 +17,7 @@ add_executable(dyadsim_tests
   stats_test.cpp
   analysis_test.cpp
   human_test.cpp
+  partner_estimate_test.cpp
   robot_test.cpp
   render_test.cpp
   calibrate_test.cpp

@@ -94,6 +94,53 @@ TEST(ScoreChoice, RmsIsTheDistanceToTheTargetPath) {
   EXPECT_DOUBLE_EQ(v[1].performance, 0.0);
 }
 
+// An HFOP choice whose leader (partner 0, told its side) reaches along a minimum-jerk
+// movement of duration T from `onset`; the follower is dragged along, half as far.
+ChoiceRecord min_jerk_leader(double onset, double T) {
+  ChoiceRecord r;
+  r.condition = Condition::kHfop;
+  r.partners = 2;
+  r.told = {1, 0};
+  r.decision_type = DecisionType::kOne;
+  ChoiceWindow& w = r.window;
+  w.dt = kDt;
+  w.t0 = kDt;
+  for (int k = 0; k < 2000; ++k) {
+    const double u = std::clamp((w.time(k) - onset) / T, 0.0, 1.0), s = u * u * u * (10 - 15 * u + 6 * u * u);
+    w.position[0].push_back(kXMax * s);
+    w.position[1].push_back(0.5 * kXMax * s);
+    w.force[0].push_back(0.0);
+    w.force[1].push_back(0.0);
+    w.cursor.push_back(0.75 * kXMax * s);
+    w.cursor_velocity.push_back(0.0);
+    w.target.push_back(0.0);
+  }
+  score_choice(r, kXTh, kXComplete);
+  return r;
+}
+
+TEST(RobotFit, MovementTimeAndOnsetOfMinimumJerkLeadersAreRecovered) {
+  // Leaders reaching in 0.5 s (three of them) and one held back in a conflict (1.5 s):
+  // the median is the reach, and the onset is the crossing time less u(30 %)·T.
+  scenarios::Scenario sc;
+  std::vector<ChoiceRecord> records;
+  for (double onset : {0.6, 0.7, 0.8}) records.push_back(min_jerk_leader(onset, 0.5));
+  records.push_back(min_jerk_leader(0.7, 1.5));
+  const RobotFit f = fit_robot(records, sc);
+  EXPECT_EQ(f.n, 4);
+  EXPECT_EQ(f.reaches, 4);
+  // One tick of quantization at each threshold, over u(90 %) − u(30 %) ≈ 0.3 of the reach.
+  EXPECT_NEAR(f.movement_time_s, 0.5, 2 * kDt / 0.3);
+  // s(u) = 10u³ − 15u⁴ + 6u⁵ = 0.3 at u = 0.3898.
+  EXPECT_NEAR(f.onset_offset_s, 0.3898 * f.movement_time_s, 1e-3);
+  const double crossing_mean = (3 * 0.3898 * 0.5 + 0.3898 * 1.5) / 4 + 0.7;  // the onsets average 0.7 s
+  EXPECT_NEAR(f.leader_mean_s, crossing_mean, 2 * kDt);
+  EXPECT_NEAR(f.start_time_mean_s, f.leader_mean_s - f.onset_offset_s, 1e-12);
+  // An uninformed leader is not a sample of the informed start.
+  records[0].told = {0, 0};
+  EXPECT_EQ(fit_robot(records, sc).n, 3);
+}
+
 TEST(Predictors, ValuesFollowThePapersFormulas) {
   const ChoiceRecord r = ramp_record({0.2, 0.2}, {1, 1}, {1, 1});
   // Cursor = 25 mm × (t − 0.2)/0.5 on [0.2, 0.7].

@@ -42,7 +42,7 @@ TEST(Batch, ReusedHumanTrialsGiveTheSameResultAsRecomputingForRobotKeys) {
   base.protocol.robot_alone_trials = 1;
   scenarios::Scenario cell = base;
   scenarios::apply_override(cell, "robot.force_threshold_N=0.4");
-  scenarios::apply_override(cell, "robot.movement_time_s=0.8");  // changes the fit's onset offset too
+  scenarios::apply_override(cell, "robot.hold_time_s=0.3");
   const HumanPhase shared = human_phase(base, false, 2, true, 3);
   const Reproduction reused = complete(shared, cell, 2);
   const Reproduction fresh = reproduce(cell, false, 2, true, 3);

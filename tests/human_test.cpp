@@ -89,6 +89,7 @@ class ForkScreen : public Screen {
     return {.centre = 0.0, .left = -x, .right = x, .forked = true};
   }
   Side highlight(double t) const override { return path(t).forked ? told_ : Side::kNone; }
+  ChoiceGeometry choice_geometry() const override { return {.straight = 1.0, .fork_transition = 0.5}; }
 
  private:
   Side told_;
@@ -150,25 +151,61 @@ TEST(Human, FeelsTheHandleForceExactlyOneHapticDelayLate) {
   EXPECT_EQ(a.mode, "waiting");
 }
 
-TEST(Human, JoinsAPartnerGoingItsWayAndInsistsAgainstOneGoingTheOtherWay) {
-  // Told "right", waiting at a choice (its own start long after): the seen cursor leaves
-  // for one side at t = 1.5 s.
+// A partner pulling toward `side` from t = 1.5 s, felt on a still handle: the subject holds
+// the handle back, so its own finger force grows against that side (8 N/s, up to 2 N).
+auto pulls(int side) {
+  return [side](double t) { return t > 1.5 ? -side * std::min(2.0, 8.0 * (t - 1.5)) : 0.0; };
+}
+
+TEST(Human, JoinsAPartnerWhoTakesTheInitiativeFirstWhateverItsOwnSide) {
+  // Told "right", waiting at a choice (its own start long after the partner's pull): the
+  // first to move decides, so it goes with the partner either way, and says why.
   HumanTraits tr;
   tr.start_mean = 1.4;
   tr.start_sd = 0.01;
   auto still = [](double) { return 0.0; };
-  auto leaves = [](int side) { return [side](double t) { return t > 1.5 ? side * 0.5 * (t - 1.5) : 0.0; }; };
-  const SubjectRun right = run_subject(tr, Side::kRight, 1800, leaves(+1), still);
-  const SubjectRun left = run_subject(tr, Side::kRight, 1800, leaves(-1), still);
+  const SubjectRun right = run_subject(tr, Side::kRight, 1800, still, pulls(+1));
+  const SubjectRun left = run_subject(tr, Side::kRight, 1800, still, pulls(-1));
   EXPECT_EQ(right.mode, "following");
-  EXPECT_EQ(left.mode, "leading");
-  // Either way it now pushes toward its own side, right.
+  EXPECT_EQ(left.mode, "following");
   EXPECT_GT(right.force.back(), 0.0);
-  EXPECT_GT(left.force.back(), 0.0);
-  // Uninformed, it follows the cursor to the left.
-  const SubjectRun none = run_subject(tr, Side::kNone, 1800, leaves(-1), still);
+  EXPECT_LT(left.force.back(), 0.0);
+  // Uninformed, it follows too.
+  const SubjectRun none = run_subject(tr, Side::kNone, 1800, still, pulls(-1));
   EXPECT_EQ(none.mode, "following");
   EXPECT_LT(none.force.back(), 0.0);
+}
+
+TEST(Human, OnceItHasStartedItInsistsAgainstAPartnerGoingTheOtherWay) {
+  // Its own start comes first (0.2 s after the CHOICE start at 1 s): a partner pulling
+  // left afterwards is a conflict, settled by the yield rule, not by following.
+  HumanTraits tr;
+  tr.start_mean = 0.2;
+  tr.start_sd = 0.01;
+  tr.yield_time = 1.0;  // not within this run
+  auto still = [](double) { return 0.0; };
+  const SubjectRun r = run_subject(tr, Side::kRight, 1800, still, pulls(-1));
+  EXPECT_EQ(r.mode, "leading");
+  EXPECT_GT(r.force.back(), 0.0);
+}
+
+TEST(Human, WithoutInformationItGoesWhereItFeelsThePartnerGoingInsteadOfResisting) {
+  // A partner's pull too small to count as an initiative (goal 2.4 mm off, under the
+  // 6.25 mm of detect_fraction): informed, the subject holds the centre against it;
+  // uninformed, its intent moves toward the estimated goal, so it pushes back far less.
+  HumanTraits tr;
+  tr.start_mean = 1.4;
+  tr.start_sd = 0.01;
+  tr.noise_floor = tr.noise_fraction = tr.intent_noise = 0.0;
+  auto still = [](double) { return 0.0; };
+  auto small_pull = [](double t) { return t > 1.5 ? -0.6 : 0.0; };  // N: goal 0.6 / 250 = 2.4 mm
+  const SubjectRun informed = run_subject(tr, Side::kRight, 1900, still, small_pull);
+  const SubjectRun uninformed = run_subject(tr, Side::kNone, 1900, still, small_pull);
+  EXPECT_EQ(informed.mode, "waiting");
+  EXPECT_EQ(uninformed.mode, "waiting");
+  // On a still handle the force is the subject's own pull toward where it aims.
+  EXPECT_NEAR(informed.force.back(), 0.0, 0.05);  // aims at the centre, where the handle is
+  EXPECT_GT(uninformed.force.back(), 0.4);        // aims at the partner's goal, to the right
 }
 
 using test::short_scenario;
@@ -239,8 +276,7 @@ TEST(Human, TheMoreAssertiveSubjectWinsConflictsMoreOften) {
       HumanTraits t = scenarios::subject_traits(sc, s.replication, s.dyad, h);
       t.yield_force = h == 0 ? 3.0 : 0.3;
       t.yield_time = h == 0 ? 0.6 : 0.1;
-      t.detect_force = 3.0;  // neither follows on touch: they meet in conflict
-      t.detect_fraction = 0.9;
+      t.detect_fraction = 0.9;  // neither follows the other: they meet in conflict
       return std::make_unique<Human>(t, HumanContext{.subject = h, .dt = sc.rig.control_dt, .x_max = sc.task.x_max},
                                      sim::Stream(s.key(sim::StreamPurpose::kAgent, h)));
     };

@@ -47,6 +47,7 @@ class FakeScreen : public Screen {
     return {};
   }
   Side highlight(double t) const override { return path(t).forked ? highlight_ : Side::kNone; }
+  ChoiceGeometry choice_geometry() const override { return {.straight = 1.0, .fork_transition = 0.5}; }
 
  private:
   static double smooth(double u) { return u * u * u * (10.0 - 15.0 * u + 6.0 * u * u); }
@@ -295,7 +296,6 @@ TEST(RobotParams, ValidationNamesTheField) {
       {"force_threshold_N", [](RobotParams& p) { p.force_threshold_N = 0; }, "0"},
       {"hold_time_s", [](RobotParams& p) { p.hold_time_s = -0.1; }, "-0.1"},
       {"initiative_fraction", [](RobotParams& p) { p.initiative_fraction = 1.5; }, "1.5"},
-      {"choice_lead_s", [](RobotParams& p) { p.choice_lead_s = 0; }, "0"},
       {"start_time_mean_s", [](RobotParams& p) { p.start_time_mean_s = NAN; }, "nan"},
       {"start_time_sd_s", [](RobotParams& p) { p.start_time_sd_s = -1; }, "-1"},
       {"one_extra_delay_s", [](RobotParams& p) { p.one_extra_delay_s = -0.3; }, "-0.3"},

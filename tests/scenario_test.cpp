@@ -171,7 +171,6 @@ void expect_same(const Scenario& a, const Scenario& b) {
   DYADSIM_EXPECT_FIELD(robot.force_threshold_N);
   DYADSIM_EXPECT_FIELD(robot.hold_time_s);
   DYADSIM_EXPECT_FIELD(robot.initiative_fraction);
-  DYADSIM_EXPECT_FIELD(robot.choice_lead_s);
   DYADSIM_EXPECT_FIELD(robot.start_time_mean_s);
   DYADSIM_EXPECT_FIELD(robot.start_time_sd_s);
   DYADSIM_EXPECT_FIELD(robot.one_extra_delay_s);

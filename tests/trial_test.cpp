@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "scenarios/agent_factory.h"
 #include "scenarios/screen.h"
 #include "scenarios/trial_io.h"
 
@@ -31,6 +32,29 @@ std::string samples_csv(const TrialLog& log) {
   std::ostringstream os;
   write_samples_csv(log, os);
   return os.str();
+}
+
+TEST(Trial, AgentsAndAnalysisShareTheChoiceGeometryOfTheTask) {
+  // The CHOICE's straight part is the task's (task.choice_straight): with 0.7 s instead of
+  // 1 s, every human and the robot start their CHOICE at the task's CHOICE start, which is
+  // where the analysis window starts (extract.cpp reads Choice::start), within one tick.
+  Scenario sc = short_scenario();
+  apply_override(sc, "task.choice_straight=0.7");
+  sc.validate();
+  const TrialLog log = run_trial(sc, single_trial(2, Condition::kHrp), make_agents(sc), {.keep_samples = true});
+  ASSERT_TRUE(log.ok()) << log.diagnostics.what;
+  ASSERT_FALSE(log.task->choices().empty());
+  for (const Choice& c : log.task->choices()) {
+    EXPECT_NEAR(c.fork - c.start, 0.7, 1e-9);
+    for (int h = 0; h < log.topology.humans + log.topology.robots; ++h) {
+      const auto e = std::find_if(log.events.begin(), log.events.end(), [&](const TrialEvent& ev) {
+        return ev.kind == "mode" && ev.handle == h && ev.time > c.start - 0.5 && ev.detail.find("->waiting") != std::string::npos;
+      });
+      ASSERT_NE(e, log.events.end()) << "handle " << h << ", choice " << c.index;
+      EXPECT_GE(e->time, c.start - 1e-9) << "handle " << h << ", choice " << c.index;
+      EXPECT_LE(e->time, c.start + sc.rig.control_dt + 1e-9) << "handle " << h << ", choice " << c.index;
+    }
+  }
 }
 
 TEST(Trial, EveryConditionRunsToTheEndWithTheTasksEvents) {

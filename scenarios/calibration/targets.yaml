@@ -33,7 +33,6 @@ parameters:
   - {key: humans.movement_time.mean, step: 0.08}
   - {key: humans.follow_time.mean, step: 0.08}
   - {key: humans.detect_fraction.mean, step: 0.05}
-  - {key: humans.detect_force.mean, step: 0.1}
   - {key: humans.yield_time.mean, step: 0.1}
   - {key: humans.yield_force.mean, step: 0.2}
   - {key: humans.uninformed_wait.mean, step: 0.15}
