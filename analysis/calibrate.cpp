@@ -43,11 +43,18 @@ std::string format(double v) {
   return std::string(buf, r.ptr);
 }
 
+// A target's figure; null (a statistic undefined in this replication) reads as NaN. A path
+// that names no figure of summary.json is a mistake in the targets file, not a NaN.
 double read(const nlohmann::ordered_json& summary, const std::string& pointer) {
   const nlohmann::ordered_json::json_pointer p(pointer);
-  if (!summary.contains(p)) return NAN;
+  if (!summary.contains(p))
+    throw std::invalid_argument("calibration target '" + pointer + "': no such figure in summary.json");
   const auto& v = summary.at(p);
-  return v.is_number() ? v.get<double>() : NAN;
+  if (v.is_null()) return NAN;
+  if (!v.is_number())
+    throw std::invalid_argument("calibration target '" + pointer + "': summary.json holds " +
+                                std::string(v.type_name()) + " there, not a number");
+  return v.get<double>();
 }
 
 }  // namespace
@@ -76,6 +83,11 @@ CalibrationSpec load_calibration_spec(const std::filesystem::path& file) {
     only_keys(t, file, "targets[].", {"summary", "value", "at_least", "at_most", "scale", "weight"});
     CalibrationTarget c;
     c.summary = t["summary"].as<std::string>();
+    try {
+      (void)nlohmann::ordered_json::json_pointer(c.summary);
+    } catch (const nlohmann::json::exception&) {
+      bad(file, "targets[].summary = '" + c.summary + "': expected a JSON pointer into summary.json, e.g. /hfop/...");
+    }
     using Bound = CalibrationTarget::Bound;
     const std::array<std::pair<const char*, Bound>, 3> kinds = {
         {{"value", Bound::kValue}, {"at_least", Bound::kAtLeast}, {"at_most", Bound::kAtMost}}};

@@ -94,6 +94,20 @@ TEST(Calibration, SearchIsDeterministicAndNeverWorsensTheBest) {
   EXPECT_EQ(scenarios::to_yaml(a.best), scenarios::to_yaml(b.best));
 }
 
+TEST(Calibration, ATargetThatNamesNoFigureIsAnError) {
+  EXPECT_THAT(load_error("targets: [{summary: predictors, value: 1}]\nparameters: [{key: humans.start_mean.mean, step: 0.1}]\n"),
+              testing::HasSubstr("targets[].summary = 'predictors': expected a JSON pointer"));
+  CalibrationSpec spec = crossing_time_search(1);
+  spec.targets[0].summary = "/predictors/1C/no_such_figure";
+  spec.conditions = {controllers::Condition::kHfop};
+  try {
+    calibrate(one_dyad(), spec, 2);
+    ADD_FAILURE() << "a NaN loss, silently";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), testing::HasSubstr("calibration target '/predictors/1C/no_such_figure': no such figure in summary.json"));
+  }
+}
+
 TEST(Calibration, ATargetIsTheMeanOverTheReplications) {
   const scenarios::Scenario sc = one_dyad();
   CalibrationSpec spec = crossing_time_search(1);
