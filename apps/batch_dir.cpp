@@ -11,6 +11,7 @@
 
 #include "analysis/experiment.h"
 #include "apps/atomic_file.h"
+#include "apps/json_file.h"
 #include "apps/scenario_options.h"
 #include "sim/parallel.h"
 
@@ -73,7 +74,7 @@ void prepare_batch_dir(const std::filesystem::path& dir, const scenarios::Scenar
     throw std::invalid_argument(dir.string() + " holds a batch of another scenario (its scenario.resolved.yaml "
                                 "differs): use another --out, or the scenario it was run with");
   if (const auto old = read_text(dir / "batch.json")) {
-    ordered_json was = ordered_json::parse(*old), now = batch_manifest(spec);
+    ordered_json was = parse_json(*old, dir / "batch.json"), now = batch_manifest(spec);
     was.erase("replications"), now.erase("replications");
     if (was != now)
       throw std::invalid_argument(dir.string() + " holds a batch run with " + was.dump() + ", not " + now.dump());
@@ -81,7 +82,7 @@ void prepare_batch_dir(const std::filesystem::path& dir, const scenarios::Scenar
   const ordered_json shard_json = {{"index", shard.index}, {"of", shard.of}};
   const auto old_shard = read_text(dir / "shard.json");
   const bool started = std::filesystem::exists(dir / "batch.json");
-  const std::string was = old_shard ? "shard " + ordered_json::parse(*old_shard).dump() : "an unsharded batch";
+  const std::string was = old_shard ? "shard " + parse_json(*old_shard, dir / "shard.json").dump() : "an unsharded batch";
   const std::string is = shard.of > 1 ? "shard " + shard_json.dump() : "an unsharded batch";
   if (started && was != is) throw std::invalid_argument(dir.string() + " holds " + was + ", not " + is);
   write_resolved_scenario(sc, dir);
@@ -118,7 +119,7 @@ std::string run_replication(const std::filesystem::path& dir, const scenarios::S
 
 analysis::ReplicationResult parse_replication(const std::string& summary_text) {
   analysis::ReplicationResult rep;
-  rep.summary = ordered_json::parse(summary_text);
+  rep.summary = parse_json(summary_text, "a replication's summary.json");
   rep.findings = analysis::check_findings(rep.summary);
   return rep;
 }

@@ -7,6 +7,7 @@
 
 #include "apps/batch_dir.h"
 #include "apps/commands.h"
+#include "apps/json_file.h"
 #include "apps/mpi_world.h"
 #include "apps/scenario_options.h"
 
@@ -67,7 +68,7 @@ void run_batch(const Options& o, const MpiWorld* mpi) {
     const std::vector<std::string> parts = mpi->gather(mine_json.dump());
     if (mpi->rank() != 0) return;
     for (const std::string& part : parts)
-      for (const auto& e : nlohmann::ordered_json::parse(part)) by_r[e[0].get<int>()] = e[1].get<std::string>();
+      for (const auto& e : parse_json(part, "an MPI rank's results")) by_r[e[0].get<int>()] = e[1].get<std::string>();
   }
   std::vector<analysis::ReplicationResult> reps;
   for (const auto& [r, text] : by_r) reps.push_back(parse_replication(text));

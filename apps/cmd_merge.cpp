@@ -5,6 +5,7 @@
 
 #include "apps/batch_dir.h"
 #include "apps/commands.h"
+#include "apps/json_file.h"
 
 namespace dyadsim::apps {
 
@@ -44,7 +45,7 @@ void add_merge_command(CLI::App& app) {
         throw std::invalid_argument(d.string() + ": another scenario than " + o->shards.front().string() + "'s");
       if (read_or_throw(d / "batch.json", "a batch folder") != batch)
         throw std::invalid_argument(d.string() + ": batch.json differs from " + o->shards.front().string() + "'s");
-      const auto s = nlohmann::ordered_json::parse(read_or_throw(d / "shard.json", "a shard's folder"));
+      const auto s = parse_json(read_or_throw(d / "shard.json", "a shard's folder"), d / "shard.json");
       const ShardDir sd{d, {s["index"].get<int>(), s["of"].get<int>()}};
       if (of && sd.shard.of != of)
         throw std::invalid_argument(d.string() + ": shard of " + std::to_string(sd.shard.of) + ", others of " + std::to_string(of));
@@ -57,7 +58,7 @@ void add_merge_command(CLI::App& app) {
         throw std::invalid_argument("shard " + std::to_string(i) + "/" + std::to_string(of) + " is missing");
 
     const scenarios::Scenario sc = scenarios::load_scenario_string(yaml, (o->shards.front() / "scenario.resolved.yaml").string());
-    const auto b = nlohmann::ordered_json::parse(batch);
+    const auto b = parse_json(batch, o->shards.front() / "batch.json");
     const BatchSpec spec{b["replications"].get<int>(), b["agents"] == "scripted", b["robot_fit"].get<bool>()};
     prepare_batch_dir(o->out, sc, spec, Shard{});
     std::vector<analysis::ReplicationResult> reps;
