@@ -23,8 +23,13 @@ class ClosedLoop {
              sim::StreamKey noise_key);
 
   // One control tick with the given finger force (N) at each handle tip.
-  // Returns false once the rig has diverged (see rig().diagnostics()).
+  // Returns false once the rig has diverged (see diagnostics()).
   bool tick(const std::array<double, sim::kMaxHandles>& finger_force);
+
+  // The rig's diagnostics, with saturated_ticks counting every tick in which a motor sat
+  // at its limit (the controller's clamp or the rig's stall torque), and `saturated` set
+  // if that is more than rig.saturation_limit of the ticks so far (unless it diverged).
+  sim::Diagnostics diagnostics() const;
 
   const sim::Rig& rig() const { return rig_; }
   sim::Rig& rig() { return rig_; }
@@ -43,8 +48,9 @@ class ClosedLoop {
     sim::RigState rig;
     CouplingController::State controller;
     CouplingOutput last;
+    std::int64_t saturated_ticks = 0;
   };
-  State state() const { return {rig_.state(), controller_.state(), last_}; }
+  State state() const { return {rig_.state(), controller_.state(), last_, saturated_ticks_}; }
   void set_state(const State& s);
 
  private:
@@ -52,6 +58,7 @@ class ClosedLoop {
   sim::Rig rig_;
   CouplingController controller_;
   CouplingOutput last_;
+  std::int64_t saturated_ticks_ = 0;
 };
 
 }  // namespace dyadsim::controllers

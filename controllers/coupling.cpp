@@ -1,6 +1,7 @@
 #include "controllers/coupling.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "sim/kinematics.h"
 
@@ -43,8 +44,11 @@ CouplingOutput CouplingController::update(
       position_[h] = sim::tip_position_from_counts(handle_, counts[h]);
       const double v = velocity_[h].update(position_[h]);
       // Pull the handle toward the object; the object feels the opposite force.
-      const double f = std::clamp(pid_[h].update(obj.position - position_[h], obj.velocity - v, dt_),
-                                  -force_limit_, force_limit_);
+      const double u = pid_[h].update(obj.position - position_[h], obj.velocity - v, dt_);
+      const double f = std::clamp(u, -force_limit_, force_limit_);
+      // The motor is at its limit here, where the clamp is: the rig never sees a torque
+      // above its stall torque from this controller.
+      out.saturated = out.saturated || std::abs(u) >= force_limit_;
       out.handle_force[h] = f;
       out.command.motor_torque[h] = sim::motor_torque_for_tip_force(handle_, f);
       reaction -= f;

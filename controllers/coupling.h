@@ -38,6 +38,7 @@ struct CouplingParams {
 struct CouplingOutput {
   std::array<double, sim::kMaxHandles> handle_force{};  // N at each tip, before the motor
   sim::RigInput command;  // motor torques and object forces (finger forces left at 0)
+  bool saturated = false;  // some handle's force sat at its limit (the clamp below the motor's)
 };
 
 class CouplingController {

@@ -106,7 +106,7 @@ ProbeResult run_probe(const sim::RigParams& rig_params, const ControlParams& con
     r.samples.push_back(s);
     if (!ok) break;
   }
-  r.diagnostics = loop.rig().diagnostics();
+  r.diagnostics = loop.diagnostics();
   if (r.diagnostics.diverged) return r;
 
   // Stability: the free response in the tail decays (or is already at encoder level).

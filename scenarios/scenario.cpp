@@ -71,6 +71,7 @@ void visit_fields(S& s, V&& v) {
   v("rig.control_dt", s.rig.control_dt);
   v("rig.substeps", s.rig.substeps);
   v("rig.divergence_speed", s.rig.divergence_speed);
+  v("rig.saturation_limit", s.rig.saturation_limit);
   auto& pid = s.control.coupling.pid;
   v("coupling.pid.kp", pid.kp);
   v("coupling.pid.ki", pid.ki);
@@ -184,8 +185,11 @@ struct Where {
   int line = -1;       // 0-based line in the source, -1 if none
 };
 
+// A value or name as messages quote it, cut like every echoed value.
+std::string quote(std::string_view text) { return "'" + clip_value(text) + "'"; }
+
 [[noreturn]] void fail(const Where& w, const std::string& what) {
-  std::string msg = w.source + ": " + (w.key.empty() ? "" : w.key + ": ") + what;
+  std::string msg = w.source + ": " + (w.key.empty() ? "" : clip_value(w.key) + ": ") + what;
   if (w.line >= 0) msg += " (line " + std::to_string(w.line + 1) + ")";
   throw ScenarioError(msg);
 }
@@ -195,7 +199,7 @@ std::string describe(const YAML::Node& n) {
   if (n.IsNull()) return "an empty value";
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a map";
-  return (n.Tag() == "?" ? "'" : "the string '") + n.Scalar() + "'";
+  return (n.Tag() == "?" ? "" : "the string ") + quote(n.Scalar());
 }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -216,6 +220,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 // The known key or group nearest to `path`, if near enough to be a likely typo.
 std::string closest_name(const std::string& path) {
   const Schema& sch = schema();
+  if (path.size() > 200) return "";  // no key is that long; spare the quadratic distance
   std::string best;
   std::size_t best_distance = std::max<std::size_t>(2, path.size() / 4) + 1;
   auto consider = [&](const std::string& candidate) {
@@ -237,7 +242,7 @@ std::string closest_name(const std::string& path) {
     parent = path.substr(0, dot);
   std::string best = closest_name(path);
   if (best.empty()) best = closest_name(path.substr(0, dot));
-  std::string msg = "unknown key '" + path + "'";
+  std::string msg = "unknown key " + quote(path);
   msg += !best.empty() ? " (did you mean '" + best + "'?)"
                        : " (expected one of " + sch.children(parent) +
                              (parent.empty() ? "" : " under " + parent) + ")";
@@ -257,7 +262,7 @@ std::string plain_scalar(const YAML::Node& n, const Where& w, const std::string&
 void parse(const YAML::Node& n, const Where& w, double& out) {
   const std::string text = plain_scalar(n, w, "a number");
   const std::optional<double> v = to_double(text);
-  if (!v) fail(w, "expected a number, got '" + text + "'");
+  if (!v) fail(w, "expected a number, got " + quote(text));
   out = *v;
 }
 
@@ -273,7 +278,7 @@ void parse(const YAML::Node& n, const Where& w, T& out) {
   const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
   if (ec != std::errc{} || ptr != digits.data() + digits.size()) {
     const bool too_big = ec == std::errc::result_out_of_range;
-    fail(w, "expected " + expected + ", got '" + text + "'" + (too_big ? " (out of range)" : ""));
+    fail(w, "expected " + expected + ", got " + quote(text) + (too_big ? " (out of range)" : ""));
   }
   out = v;
 }
@@ -282,7 +287,7 @@ void parse(const YAML::Node& n, const Where& w, bool& out) {
   const std::string text = plain_scalar(n, w, "true or false");
   if (text == "true") out = true;
   else if (text == "false") out = false;
-  else fail(w, "expected true or false, got '" + text + "'");
+  else fail(w, "expected true or false, got " + quote(text));
 }
 
 void parse(const YAML::Node& n, const Where& w, std::array<double, 3>& out) {
@@ -302,7 +307,7 @@ void parse(const YAML::Node& n, const Where& w, DecisionScheme& out) {
                                std::string(to_string(DecisionScheme::kIndependent));
   if (!n.IsScalar()) fail(w, "expected " + expected + ", got " + describe(n));
   const std::optional<DecisionScheme> d = decision_scheme_from_string(n.Scalar());
-  if (!d) fail(w, "expected " + expected + ", got '" + n.Scalar() + "'");
+  if (!d) fail(w, "expected " + expected + ", got " + quote(n.Scalar()));
   out = *d;
 }
 
@@ -334,9 +339,9 @@ void walk(const YAML::Node& map, const std::string& prefix, Scenario& s, const s
     if (!kv.first.IsScalar()) fail(w, "expected a key name, got " + describe(kv.first));
     const std::string& name = kv.first.Scalar();
     const std::string path = prefix.empty() ? name : prefix + "." + name;
-    if (!seen.insert(name).second) fail({source, "", w.line}, "duplicate key '" + path + "'");
+    if (!seen.insert(name).second) fail({source, "", w.line}, "duplicate key " + quote(path));
     if (name.find('.') != std::string::npos && (sch.is_key(path) || sch.is_group(path)))
-      fail({source, "", w.line}, "key '" + name + "' must be written as nested maps, not dotted");
+      fail({source, "", w.line}, "key " + quote(name) + " must be written as nested maps, not dotted");
     w.key = path;
     if (sch.is_key(path)) {
       assign(s, path, kv.second, w);
@@ -416,6 +421,13 @@ void Scenario::validate() const {
   if (!(cutoff_hz <= nyquist_hz))
     reject("coupling.velocity.cutoff_hz", cutoff_hz,
            "<= 1/(2 rig.control_dt) = " + format_number(nyquist_hz) + " Hz");
+  const double ticks = task.trial_duration / rig.control_dt;
+  if (!(ticks <= kMaxTrialTicks))
+    reject("rig.control_dt", rig.control_dt,
+           ">= task.trial_duration / " + format_number(kMaxTrialTicks) + " = " +
+               format_number(task.trial_duration / kMaxTrialTicks) + " s: a trial of " +
+               format_number(task.trial_duration) + " s would take " + format_number(ticks) + " ticks, more than " +
+               format_number(kMaxTrialTicks) + " (an hour at 1 kHz)");
 }
 
 Scenario load_scenario_string(std::string_view yaml, std::string_view source_name, const Scenario& base) {
@@ -456,13 +468,13 @@ Scenario load_scenario_file(const std::filesystem::path& file, const Scenario& b
 
 void apply_override(Scenario& scenario, std::string_view assignment) {
   const Schema& sch = schema();
-  Where w{"--set " + std::string(assignment), "", -1};
+  Where w{"--set " + clip_value(assignment), "", -1};
   const std::size_t eq = assignment.find('=');
   if (eq == std::string_view::npos) fail(w, "expected key.path=value (no '=')");
   const std::string key = override_key(assignment);
   if (key.empty()) fail(w, "expected key.path=value (no key before '=')");
   if (sch.is_group(key))
-    fail(w, "'" + key + "' is a group of keys, not a value: set one of " + sch.children(key) + " under it");
+    fail(w, quote(key) + " is a group of keys, not a value: set one of " + sch.children(key) + " under it");
   if (!sch.is_key(key)) fail_unknown(w, key);
   w.key = key;
   const std::string text(assignment.substr(eq + 1));
@@ -470,7 +482,7 @@ void apply_override(Scenario& scenario, std::string_view assignment) {
   try {
     node = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    fail(w, "the value '" + text + "' is not valid YAML: " + e.msg);
+    fail(w, "the value " + quote(text) + " is not valid YAML: " + e.msg);
   }
   assign(scenario, key, node, w);
 }
@@ -486,9 +498,9 @@ Scenario resolve_scenario(const std::filesystem::path& file, std::span<const std
     const std::string key = key_named_by(e.what());
     std::string source;
     for (auto it = overrides.rbegin(); it != overrides.rend() && source.empty(); ++it)
-      if (!key.empty() && override_key(*it) == key) source = "--set " + *it;
+      if (!key.empty() && override_key(*it) == key) source = "--set " + clip_value(*it);
     if (source.empty())
-      for (const std::string& a : overrides) source += (source.empty() ? "--set " : " --set ") + a;
+      for (const std::string& a : overrides) source += (source.empty() ? "--set " : " --set ") + clip_value(a);
     if (source.empty()) source = file.empty() ? "defaults" : file.string();
     throw ScenarioError(source + ": " + e.what());
   }
@@ -519,5 +531,13 @@ std::string to_yaml(const Scenario& scenario) {
 }
 
 std::vector<std::string> scenario_keys() { return schema().keys; }
+
+std::string clip_value(std::string_view text) {
+  constexpr std::size_t kMax = 80;
+  if (text.size() <= kMax) return std::string(text);
+  std::size_t cut = kMax;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // a whole UTF-8 character
+  return std::string(text.substr(0, cut)) + "... (" + std::to_string(text.size()) + " characters)";
+}
 
 }  // namespace dyadsim::scenarios

@@ -67,6 +67,11 @@ struct AnalysisParams {
   void validate() const;
 };
 
+// The most ticks one trial may take, checked by Scenario::validate so that no value (a
+// tiny rig.control_dt once asked for terabytes) asks for more than a machine holds: an
+// hour at 1 kHz, whose samples (≈ 300 B a tick, kept for the analysis) take ≈ 1 GB.
+inline constexpr double kMaxTrialTicks = 3.6e6;
+
 struct Scenario {
   std::uint64_t seed = 1;               // every random stream is keyed by it
   sim::RigParams rig;                   // YAML: rig.*
@@ -78,8 +83,9 @@ struct Scenario {
   agents::RobotParams robot;            // YAML: robot.* (names carry their units)
 
   // Validates every part, then what no part can check alone: the velocity filter's cutoff
-  // against the Nyquist frequency of the control loop. Throws std::invalid_argument naming
-  // the key path and the bad value.
+  // against the Nyquist frequency of the control loop, and a trial's ticks against
+  // kMaxTrialTicks. Throws std::invalid_argument naming the key path and
+  // the bad value.
   void validate() const;
 };
 
@@ -114,5 +120,9 @@ std::string to_yaml(const Scenario& scenario);
 
 // Every key path, in schema order, e.g. "seed", "rig.handle.handle_radius", ...
 std::vector<std::string> scenario_keys();
+
+// A value as error messages echo it: whole up to 80 characters, else its first 80 and
+// "... (N characters)". Every message that quotes user input cuts it with this.
+std::string clip_value(std::string_view text);
 
 }  // namespace dyadsim::scenarios

@@ -191,7 +191,9 @@ std::optional<DecisionScheme> decision_scheme_from_string(std::string_view s) {
 void TaskParams::validate() const {
   require_positive("scroll_speed", scroll_speed);
   require_positive("trial_duration", trial_duration);
-  if (choices_per_trial < 0) reject("choices_per_trial", ">= 0", choices_per_trial);
+  if (!(trial_duration <= 3600.0)) reject("trial_duration", "<= 3600 s (an hour)", trial_duration);
+  if (choices_per_trial < 0 || choices_per_trial > 1000)
+    reject("choices_per_trial", "an integer in [0, 1000]", choices_per_trial);
   require_non_negative("choice_straight", choice_straight);
   require_positive("fork_transition", fork_transition);
   require_non_negative("branch_hold", branch_hold);

@@ -67,8 +67,10 @@ std::optional<DecisionScheme> decision_scheme_from_string(std::string_view s);
 
 struct TaskParams {
   double scroll_speed = 0.035;     // m/s, > 0: screen distance ahead = time ahead · speed
-  double trial_duration = 120.0;   // s, > 0
-  int choices_per_trial = 16;      // ≥ 0; must leave room for the BODY parts (see above)
+  // s, (0, 3600]: up to an hour (the paper's trials are 120 s); the ticks of a trial are
+  // also checked against the rig's step (Scenario::validate), so that its log fits in memory.
+  double trial_duration = 120.0;
+  int choices_per_trial = 16;      // [0, 1000]; must leave room for the BODY parts (see above)
   double choice_straight = 1.0;    // s, ≥ 0: straight centre line before the fork
   // s, > 0: split from the centre to ∓x_max. The paper does not give it; its subjects,
   // tracking with a 4 s preview, cross 30 % of X_MAX 0.899 s after the CHOICE start and end

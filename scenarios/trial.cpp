@@ -100,12 +100,13 @@ TrialLog run_trial(const Scenario& sc, const TrialSpec& spec, const AgentFactory
     if (!ok) break;
   }
   log.duration = loop.time();
-  log.diagnostics = loop.rig().diagnostics();
+  log.diagnostics = loop.diagnostics();
 
   add_task_events(task, log.duration, log.events);
   log.events.insert(log.events.end(), agent_events.begin(), agent_events.end());
-  if (log.diagnostics.diverged)
-    log.events.push_back({log.diagnostics.time, "diverged", -1, -1, log.diagnostics.what});
+  if (!log.ok())
+    log.events.push_back({log.diagnostics.time, log.diagnostics.diverged ? "diverged" : "saturated", -1, -1,
+                          log.diagnostics.what});
   std::stable_sort(log.events.begin(), log.events.end(),
                    [](const TrialEvent& a, const TrialEvent& b) { return a.time < b.time; });
   return log;

@@ -42,7 +42,7 @@ struct TrialSample {
 
 struct TrialEvent {
   double time = 0.0;    // s
-  std::string kind;     // choice_start, fork, choice_end, mode, diverged
+  std::string kind;     // choice_start, fork, choice_end, mode, diverged, saturated
   int choice = -1;      // choice index, or -1
   int handle = -1;      // agent's handle, or -1
   std::string detail;   // e.g. "SAME", "track->fork-highlight", a divergence message
@@ -56,7 +56,7 @@ struct TrialLog {
   std::vector<TrialEvent> events;   // in time order
   std::vector<TrialSample> samples; // every tick, when asked for
   sim::Diagnostics diagnostics;
-  bool ok() const { return !diagnostics.diverged; }
+  bool ok() const { return diagnostics.ok(); }
 };
 
 struct TrialOptions {

@@ -70,7 +70,9 @@ void write_trial_json(const TrialLog& log, const Scenario& sc, std::ostream& os)
                       {"diverged", log.diagnostics.diverged},
                       {"divergence_time_s", log.diagnostics.diverged ? nlohmann::ordered_json(log.diagnostics.time) : nullptr},
                       {"divergence", log.diagnostics.diverged ? nlohmann::ordered_json(log.diagnostics.what) : nullptr},
-                      {"saturated_ticks", log.diagnostics.saturated_ticks}};
+                      {"saturated_ticks", log.diagnostics.saturated_ticks},
+                      {"saturated", log.diagnostics.saturated},
+                      {"saturation", log.diagnostics.saturated ? nlohmann::ordered_json(log.diagnostics.what) : nullptr}};
   os << j.dump(2) << '\n';
 }
 

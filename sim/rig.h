@@ -59,11 +59,17 @@ struct ObjectTruth {
 
 // Non-finite or runaway state. The step loop never throws: it records the first failure
 // here and freezes; whoever runs the rig reports it and writes no data from it.
+// A run is also unstable when its motors sit at their limit in more than
+// rig.saturation_limit of the ticks: the rig counts only the torques it clips at the stall
+// torque, the closed loop (controllers/closed_loop.h) adds its controller's force clamp
+// and sets `saturated`.
 struct Diagnostics {
   bool diverged = false;
   double time = 0.0;        // s, when it was detected
-  std::string what;         // which body and quantity
-  std::int64_t saturated_ticks = 0;  // ticks in which some motor torque was clipped
+  std::string what;         // which body and quantity, or the saturation
+  std::int64_t saturated_ticks = 0;  // ticks in which some motor torque was at its limit
+  bool saturated = false;   // saturated_ticks > rig.saturation_limit × ticks (not set by the Rig)
+  bool ok() const { return !diverged && !saturated; }
 };
 
 // Everything a snapshot needs to replay the rig bit for bit. The rig owns its generalized

@@ -101,7 +101,33 @@ TEST(Coupling, CommandsStayWithinTheMotorAndTheObjectFeelsTheReaction) {
   for (int h = 0; h < 4; ++h) EXPECT_LE(std::abs(out.handle_force[h]), limit);
   EXPECT_DOUBLE_EQ(out.command.object_force[0], -(out.handle_force[0] + out.handle_force[2]));
   EXPECT_DOUBLE_EQ(out.command.object_force[1], -(out.handle_force[1] + out.handle_force[3]));
+  // The clamp is the controller's, so the rig clipped nothing; the loop counts the tick.
   EXPECT_EQ(loop.rig().diagnostics().saturated_ticks, 0);
+  EXPECT_EQ(loop.diagnostics().saturated_ticks, 1);
+}
+
+// kd = 1e6 N·s/m against 4-40 g at 1 kHz: the loop goes unstable, the motor sits at its
+// force limit almost every tick, and the loop reports it although the rig never clips.
+TEST(ClosedLoop, ASaturatedMotorIsCountedWhereTheClampIsAndReported) {
+  ControlParams unstable;
+  unstable.coupling.pid.kd = 1e6;
+  ClosedLoop loop(sim::RigParams{}, unstable, Condition::kHfop, {});
+  loop.rig().place_handle(0, 1e-3, 0.0);
+  for (int k = 0; k < 2000; ++k) loop.tick(kNoForce);
+  const sim::Diagnostics d = loop.diagnostics();
+  EXPECT_GT(d.saturated_ticks, 1900);
+  EXPECT_EQ(loop.rig().diagnostics().saturated_ticks, 0);
+  EXPECT_TRUE(d.saturated);
+  EXPECT_FALSE(d.ok());
+  EXPECT_NE(d.what.find("rig.saturation_limit = 0.9"), std::string::npos) << d.what;
+
+  // The same loop at the default gains settles, and a few saturated ticks at the start
+  // stay far below the limit.
+  ClosedLoop normal(sim::RigParams{}, ControlParams{}, Condition::kHfop, {});
+  normal.rig().place_handle(0, 1e-3, 0.0);
+  for (int k = 0; k < 2000; ++k) ASSERT_TRUE(normal.tick(kNoForce));
+  EXPECT_LT(normal.diagnostics().saturated_ticks, 200);
+  EXPECT_TRUE(normal.diagnostics().ok());
 }
 
 TEST(ClosedLoop, SnapshotRestoreReplaysBitForBit) {

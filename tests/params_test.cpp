@@ -64,6 +64,51 @@ TEST(RigParams, EveryInvalidFieldIsRejectedByName) {
   }
 }
 
+// Finite extremes that once passed validation and made ODE abort (rc 134, "ODE INTERNAL
+// ERROR 1: assertion !bSafeNormalize4Fault") or ask for terabytes: each is refused with
+// its key and value.
+TEST(RigParams, FiniteExtremesAreRejectedWithKeyAndValue) {
+  const std::vector<std::pair<std::string, std::function<void(RigParams&)>>> cases = {
+      {"rig.object.mass = 1e+308", [](RigParams& p) { p.object.mass = 1e308; }},
+      {"rig.handle.sector_inertia = 1e+308", [](RigParams& p) { p.handle.sector_inertia = 1e308; }},
+      {"rig.handle.rotor_inertia = 1e+308", [](RigParams& p) { p.handle.rotor_inertia = 1e308; }},
+      {"rig.handle.rotor_inertia = 1e-300", [](RigParams& p) { p.handle.rotor_inertia = 1e-300; }},
+      {"rig.handle.handle_radius = 1e-300", [](RigParams& p) { p.handle.handle_radius = 1e-300; }},
+      {"rig.handle.capstan_radius = 1e-300", [](RigParams& p) { p.handle.capstan_radius = 1e-300; }},
+      {"rig.handle.stall_torque = 1e+308", [](RigParams& p) { p.handle.stall_torque = 1e308; }},
+      {"rig.handle.cable_damping = 1e+308", [](RigParams& p) { p.handle.cable_damping = 1e308; }},
+      {"rig.handle.coulomb_friction = 1e+308", [](RigParams& p) { p.handle.coulomb_friction = 1e308; }},
+      {"rig.handle.viscous_friction = 1", [](RigParams& p) { p.handle.viscous_friction = 1.0; }},
+      {"rig.handle.encoder_counts_per_rev = 1073741824", [](RigParams& p) { p.handle.encoder_counts_per_rev = 1 << 30; }},
+      {"rig.handle.force_bandwidth_hz = 1e+308", [](RigParams& p) { p.handle.force_bandwidth_hz = 1e308; }},
+      {"rig.object.damping = 1000", [](RigParams& p) { p.object.damping = 1000.0; }},
+      {"rig.control_dt = 1e-12", [](RigParams& p) { p.control_dt = 1e-12; }},
+      {"rig.divergence_speed = 1e+308", [](RigParams& p) { p.divergence_speed = 1e308; }},
+      {"rig.saturation_limit = 1.5", [](RigParams& p) { p.saturation_limit = 1.5; }},
+      {"rig.saturation_limit = -0.1", [](RigParams& p) { p.saturation_limit = -0.1; }},
+  };
+  for (const auto& [expected, spoil] : cases) {
+    RigParams p;
+    spoil(p);
+    try {
+      p.validate();
+      ADD_FAILURE() << expected << ": accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(e.what(), HasSubstr(expected + ": must be")) << e.what();
+    }
+  }
+}
+
+TEST(RigParams, RangeEndsAreAccepted) {
+  RigParams p;
+  p.object.mass = 100.0;
+  p.handle.rotor_inertia = 1e-3;
+  p.handle.sector_inertia = 1.0;
+  p.control_dt = 1e-5;
+  p.saturation_limit = 1.0;
+  EXPECT_NO_THROW(p.validate());
+}
+
 TEST(HandleParams, DerivedQuantitiesFollowTheGeometry) {
   const HandleParams p;
   EXPECT_DOUBLE_EQ(p.ratio(), 0.074 / 0.005);

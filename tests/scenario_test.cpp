@@ -24,7 +24,7 @@ namespace {
 using testing::HasSubstr;
 
 // Constants, in one place.
-constexpr std::size_t kKeyCount = 48 + 2 * agents::kTraitCount + 13;    // fields of a Scenario, counted by hand from the headers
+constexpr std::size_t kKeyCount = 49 + 2 * agents::kTraitCount + 13;    // fields of a Scenario, counted by hand from the headers
 constexpr int kSmokeChoices = 3;         // smoke.yaml: one fork of each decision type
 constexpr double kOdd = 0.1 + 0.2;       // 0.30000000000000004: needs all 17 digits
 const std::filesystem::path kScenarioDir = std::filesystem::path(DYADSIM_SOURCE_DIR) / "scenarios";
@@ -398,6 +398,31 @@ TEST(Scenario, BadOverridesAreRejectedNamingTheAssignment) {
   EXPECT_THAT(set("task.decision_weights=[1,1,1,1]"), HasSubstr("got a list of 4"));
   EXPECT_THAT(set("task.decision_scheme=fair"), HasSubstr("got 'fair'"));
   expect_same(s, Scenario{});  // failed overrides change nothing
+}
+
+// Values that once ran silently (0 s of a 1e16 s trial), ended in std::bad_alloc or grew
+// to gigabytes: refused before any run, naming the key and the value.
+TEST(Scenario, TrialsTooLongForTheMachineAreRejected) {
+  const auto resolve = [](std::vector<std::string> sets) { return error_of([&] { resolve_scenario({}, sets); }); };
+  EXPECT_THAT(resolve({"task.trial_duration=1e16"}),
+              HasSubstr("--set task.trial_duration=1e16: task.trial_duration must be <= 3600 s (an hour) (got 1e+16)"));
+  EXPECT_THAT(resolve({"task.trial_duration=1e308"}), HasSubstr("(got 1e+308)"));
+  EXPECT_THAT(resolve({"rig.control_dt=1e-12"}), HasSubstr("--set rig.control_dt=1e-12: rig.control_dt = 1e-12: must be in [1e-05, 0.01] s"));
+  EXPECT_THAT(resolve({"rig.control_dt=1e-5"}),
+              HasSubstr("--set rig.control_dt=1e-5: rig.control_dt = 1e-05: must be >= task.trial_duration / 3600000"));
+  EXPECT_THAT(resolve({"task.choices_per_trial=2000000000"}), HasSubstr("task.choices_per_trial must be an integer in [0, 1000]"));
+  EXPECT_THAT(resolve({"rig.object.mass=1e308"}), HasSubstr("--set rig.object.mass=1e308: rig.object.mass = 1e+308: must be in"));
+  EXPECT_NO_THROW(resolve_scenario({}, std::vector<std::string>{"task.trial_duration=3600"}));
+}
+
+TEST(Scenario, EchoedValuesAreCutTo80Characters) {
+  const std::string value = "x" + std::string(5'000'000, '7'), assignment = "task.x_max=" + value;
+  const std::string message = error_of([&] { resolve_scenario({}, std::vector<std::string>{assignment}); });
+  EXPECT_EQ(message, "--set " + assignment.substr(0, 80) + "... (5000012 characters): task.x_max: expected a number, got '" +
+                         value.substr(0, 80) + "... (5000001 characters)'");
+  EXPECT_EQ(clip_value("short"), "short");
+  EXPECT_EQ(clip_value(std::string(80, 'a')), std::string(80, 'a'));
+  EXPECT_EQ(clip_value(std::string(81, 'a')), std::string(80, 'a') + "... (81 characters)");
 }
 
 TEST(Scenario, ValidationAfterOverridesBlamesTheOverride) {

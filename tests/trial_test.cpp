@@ -1,5 +1,6 @@
 #include "scenarios/trial.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "tests/scenario_fixture.h"
@@ -101,6 +102,23 @@ TEST(Trial, DivergenceIsReportedAsAnEvent) {
   EXPECT_FALSE(log.ok());
   EXPECT_LT(log.duration, sc.task.trial_duration);
   EXPECT_EQ(log.events.back().kind, "diverged");
+}
+
+TEST(Trial, AMotorAtItsLimitIsReportedAsUnstable) {
+  Scenario sc = short_scenario();
+  sc.control.coupling.pid.kd = 1e6;  // N·s/m: the coupling rings at its force limit
+  const TrialLog bad = run_trial(sc, single_trial(1, Condition::kHfop), scripted_agents(), {.max_duration = 1.0});
+  EXPECT_FALSE(bad.ok());
+  EXPECT_TRUE(bad.diagnostics.saturated);
+  EXPECT_FALSE(bad.diagnostics.diverged);
+  EXPECT_GT(bad.diagnostics.saturated_ticks, 900);
+  EXPECT_EQ(bad.events.back().kind, "saturated");
+  EXPECT_THAT(bad.events.back().detail, testing::HasSubstr("rig.saturation_limit"));
+
+  const TrialLog good = run_trial(short_scenario(), single_trial(1, Condition::kHfop), scripted_agents(),
+                                  {.max_duration = 1.0});
+  EXPECT_TRUE(good.ok());
+  EXPECT_EQ(good.diagnostics.saturated_ticks, 0);
 }
 
 TEST(Trial, EveryShippedScenarioLoadsAndRunsBrieflyInEveryCondition) {
