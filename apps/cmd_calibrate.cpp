@@ -25,10 +25,10 @@ void add_calibrate_command(CLI::App& app) {
       "(every evaluation) and DIR/calibrated.yaml (the best scenario, fully resolved).");
   o->scenario.add_to(*cmd);
   cmd->add_option("--targets", o->targets, "Targets file")->capture_default_str();
-  cmd->add_option("--evaluations", o->evaluations, "Budget, overriding the targets file's");
+  cmd->add_option("--evaluations", o->evaluations, "Budget, overriding the targets file's")->check(CLI::Range(1, 1000000));
   cmd->add_option("--replications", o->replications,
                   "Replications per evaluation (a target is its figure's mean over them), overriding the targets file's")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 100000));
   add_jobs_option(*cmd, o->jobs);
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->callback([o] {

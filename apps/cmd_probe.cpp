@@ -6,6 +6,7 @@
 
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
+#include "apps/scenario_options.h"
 #include "controllers/probe.h"
 #include "sim/kinematics.h"
 
@@ -98,10 +99,12 @@ void add_probe_command(CLI::App& app) {
   probe->add_option("--tail", spec.tail, "Free response recorded after the forcing (stability check), s")
       ->capture_default_str();
   probe->add_option("--settle", spec.settle, "Start of the effective-mass fit window, s")->capture_default_str();
-  probe->add_option("--handle", spec.handle, "Pushed handle (humans first, then robots)")->capture_default_str();
+  probe->add_option("--handle", spec.handle, "Pushed handle (humans first, then robots)")
+      ->check(CLI::Range(0, 3))
+      ->capture_default_str();
   probe->add_flag("--opposing", spec.opposing,
                   "Also push the other handle of the same object with the opposite force");
-  probe->add_option("--seed", spec.seed, "Seed of the force-sensor noise")->capture_default_str();
+  probe->add_option("--seed", spec.seed, "Seed of the force-sensor noise")->check(seed_validator())->capture_default_str();
   probe->add_option("--out", out, "Output folder")->capture_default_str();
 
   probe->callback([o] {

@@ -6,6 +6,7 @@
 
 #include "analysis/regress.h"
 #include "apps/atomic_file.h"
+#include "apps/json_file.h"
 #include "apps/batch_dir.h"
 #include "apps/commands.h"
 #include "apps/scenario_options.h"
@@ -33,7 +34,7 @@ void add_regress_command(CLI::App& app) {
   cmd->add_option("--baseline", o->baseline, "Baseline file (JSON)")->required();
   cmd->add_flag("--update", o->update, "Write the baseline from this run instead of comparing");
   cmd->add_flag("--tolerance", o->tolerance, "Compare distributions over replications, not values");
-  cmd->add_option("--alpha", o->alpha, "Tolerance mode: family-wise false-alarm rate")->check(CLI::Range(1e-12, 0.5))->capture_default_str();
+  cmd->add_option("--alpha", o->alpha, "Tolerance mode: family-wise false-alarm rate")->check(finite_range(1e-12, 0.5))->capture_default_str();
   cmd->add_option("--replications,-n", o->replications, "Replications (default: the baseline's; 8 for a new one)")->check(CLI::Range(1, 100000));
   add_jobs_option(*cmd, o->jobs);
   cmd->add_flag("--scripted", o->scripted, "Scripted agents on every handle");
@@ -43,13 +44,9 @@ void add_regress_command(CLI::App& app) {
     BatchSpec spec{.replications = o->replications.value_or(8), .scripted = o->scripted, .robot_fit = !o->no_fit};
     nlohmann::ordered_json baseline;
     if (!o->update) {
-      std::ifstream in(o->baseline);
-      if (!in) throw std::invalid_argument("--baseline " + o->baseline.string() + ": cannot read it (create it with --update)");
-      try {
-        baseline = nlohmann::ordered_json::parse(in);
-      } catch (const nlohmann::json::exception& e) {
-        throw std::invalid_argument("--baseline " + o->baseline.string() + ": " + e.what());
-      }
+      if (!std::filesystem::exists(o->baseline))
+        throw std::invalid_argument("--baseline " + o->baseline.string() + ": cannot read it (create it with --update)");
+      baseline = read_json(o->baseline);
       const int n = baseline.value("batch", nlohmann::ordered_json::object()).value("replications", 0);
       if (!o->replications) spec.replications = n;
       if (spec.replications < 1) throw std::invalid_argument("--baseline " + o->baseline.string() + ": no batch.replications");

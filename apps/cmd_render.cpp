@@ -7,6 +7,7 @@
 #include <regex>
 
 #include "apps/atomic_file.h"
+#include "apps/json_file.h"
 #include "apps/commands.h"
 #include "apps/scenario_options.h"
 #include "render/render.h"
@@ -77,16 +78,19 @@ void add_render_command(CLI::App& app) {
       ->check(CLI::IsMember({"HFOP", "HRP", "ALONE", "ROBOT_ALONE"}))
       ->capture_default_str();
   o->scenario.add_to(*cmd);
-  cmd->add_option("--from", o->from, "First frame time, s (default 0)");
-  cmd->add_option("--to", o->to, "Frames stop before this time, s (default: the end of the trial)");
-  cmd->add_option("--fps", o->fps, "Frames per second of trial time")->capture_default_str();
+  cmd->add_option("--from", o->from, "First frame time, s (default 0)")->check(finite_range(0, 3600));
+  cmd->add_option("--to", o->to, "Frames stop before this time, s (default: the end of the trial)")
+      ->check(finite_range(0, 3600));
+  cmd->add_option("--fps", o->fps, "Frames per second of trial time")->check(finite_range(0.01, 1000))->capture_default_str();
   cmd->add_option("--size", o->size, "Frame size WIDTHxHEIGHT (side by side: both panels)")->capture_default_str();
   cmd->add_option("--scale", o->scale, "Pixels per mm on the screen (paper: 80 px = 25 mm; the branches are "
                                       "at +-25 mm, so a panel under 200 px wide needs less)")
+      ->check(finite_range(0.01, 1000))
       ->capture_default_str();
   cmd->add_flag("--side-by-side", o->side_by_side,
                 "Both displays in one frame: HRP human H and its robot H+2; HFOP and ALONE subjects 0 and 1");
   cmd->add_option("--handle", o->handle, "Handle whose display is shown (side by side in HRP: the human)")
+      ->check(CLI::Range(0, 3))
       ->capture_default_str();
   cmd->add_flag("--no-overlay", o->no_overlay, "Leave out the time, decision type and robot mode");
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
@@ -167,8 +171,7 @@ void add_render_command(CLI::App& app) {
     // trial.json of a rendered run also records the renderer, so a run that fell back to an
     // unexpected one is visible where the run is described.
     {
-      std::ifstream in(o->out / "trial.json");
-      nlohmann::ordered_json t = nlohmann::ordered_json::parse(in);
+      nlohmann::ordered_json t = read_json(o->out / "trial.json");
       t["gl_renderer"] = summary.gl.renderer;
       t["gl_version"] = summary.gl.version;
       write_file_atomic(o->out / "trial.json", [&](std::ostream& os) { os << t.dump(2) << '\n'; });

@@ -1,5 +1,6 @@
 // dyadsim task: the path of one trial, as a CSV to inspect and plot.
 #include <iostream>
+#include <sstream>
 
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
@@ -20,12 +21,18 @@ void add_task_command(CLI::App& app) {
       "task", "Write the path of a trial (DIR/path.csv: time; centre, left and right path positions;\n"
               "segment kind; choice index; decision type; each subject's highlight).");
   o->scenario.add_to(*cmd);
-  cmd->add_option("--dt", o->dt, "Sampling period of the CSV, s")->capture_default_str();
+  cmd->add_option("--dt", o->dt, "Sampling period of the CSV, s")->check(finite_range(1e-4, 3600))->capture_default_str();
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->callback([o] {
     const scenarios::Scenario s = o->scenario.resolve();
     const scenarios::TrialSpec spec = scenarios::single_trial(s.seed, controllers::Condition::kHfop);
     const scenarios::Task task = scenarios::Task::generate(s.task, spec.key(sim::StreamPurpose::kTask));
+    if (const double rows = s.task.trial_duration / o->dt; rows > scenarios::kMaxTrialTicks) {  // before any file
+      std::ostringstream msg;
+      msg << "--dt " << o->dt << ": a " << s.task.trial_duration << " s path would take " << rows
+          << " rows, more than " << scenarios::kMaxTrialTicks;
+      throw std::invalid_argument(msg.str());
+    }
     std::filesystem::create_directories(o->out);
     write_resolved_scenario(s, o->out);
     write_file_atomic(o->out / "path.csv", [&](std::ostream& os) { scenarios::write_path_csv(task, o->dt, os); });

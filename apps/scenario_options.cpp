@@ -1,7 +1,11 @@
 #include "apps/scenario_options.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <iostream>
+#include <sstream>
+#include <system_error>
 #include <thread>
 
 #include "apps/atomic_file.h"
@@ -9,15 +13,46 @@
 
 namespace dyadsim::apps {
 
+CLI::Validator seed_validator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+        if (text.empty() || ec != std::errc{} || ptr != end)
+          return "expected an integer in [0, 18446744073709551615], got '" + scenarios::clip_value(text) + "'";
+        return "";
+      },
+      "UINT64");
+}
+
+CLI::Validator finite_range(double lo, double hi) {
+  std::ostringstream range;
+  range << '[' << lo << ", " << hi << ']';
+  return CLI::Validator(
+      [lo, hi, r = range.str()](std::string& text) -> std::string {
+        double v = 0.0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+        if (text.empty() || ec != std::errc{} || ptr != end || !std::isfinite(v) || v < lo || v > hi)
+          return "expected a number in " + r + ", got '" + scenarios::clip_value(text) + "'";
+        return "";
+      },
+      "NUMBER in " + range.str());
+}
+
 void ScenarioOptions::add_to(CLI::App& cmd) {
-  cmd.add_option("--scenario", file, "Scenario YAML file (default: built-in defaults, the paper's values)");
-  cmd.add_option("--seed", seed, "Seed, overriding the scenario's");
+  cmd.add_option("--scenario", file, "Scenario YAML file (default: built-in defaults, the paper's values)")
+      ->check(CLI::Validator(
+          [](std::string& text) { return text.empty() ? std::string("expected a file name, got ''") : std::string(); },
+          "FILE"));
+  cmd.add_option("--seed", seed, "Seed, overriding the scenario's")->check(seed_validator());
   cmd.add_option("--set", sets, "Override one value, key.path=value (repeatable, applied in order)");
 }
 
 scenarios::Scenario ScenarioOptions::resolve() const {
   scenarios::Scenario s = scenarios::resolve_scenario(file.value_or(std::filesystem::path{}), sets);
-  if (seed) s.seed = *seed;  // the seed is any uint64: nothing to validate
+  if (seed) s.seed = *seed;  // any uint64, checked by seed_validator before CLI11 converts it
   return s;
 }
 
@@ -37,8 +72,12 @@ void write_trial_head(const scenarios::TrialLog& log, const scenarios::Scenario&
   write_resolved_scenario(s, dir);
   write_file_atomic(dir / "trial.json", [&](std::ostream& os) { scenarios::write_trial_json(log, s, os); });
   if (!log.ok()) {
-    std::cerr << "dyadsim " << command << ": the simulation diverged at t = " << log.diagnostics.time
-              << " s: " << log.diagnostics.what << " (see trial.json)\n";
+    if (log.diagnostics.diverged)
+      std::cerr << "dyadsim " << command << ": the simulation diverged at t = " << log.diagnostics.time
+                << " s: " << log.diagnostics.what << " (see trial.json)\n";
+    else
+      std::cerr << "dyadsim " << command << ": the simulation is unstable: " << log.diagnostics.what
+                << " (see trial.json)\n";
     throw CLI::RuntimeError(3);
   }
 }

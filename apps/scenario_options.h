@@ -24,6 +24,13 @@ struct ScenarioOptions {
   scenarios::Scenario resolve() const;
 };
 
+// Option validators, for every numeric option of every command (CLI11's own Range lets
+// NaN through and its unsigned parse wraps "-1"): the message names the value.
+// A seed: an integer in [0, 2^64 - 1], digits only.
+CLI::Validator seed_validator();
+// A finite number in [lo, hi].
+CLI::Validator finite_range(double lo, double hi);
+
 // --jobs/-j: how many trials run at once (results never depend on it); default: the cores.
 int default_jobs();
 void add_jobs_option(CLI::App& cmd, int& jobs);
@@ -32,8 +39,8 @@ void add_jobs_option(CLI::App& cmd, int& jobs);
 void write_resolved_scenario(const scenarios::Scenario& s, const std::filesystem::path& dir);
 
 // The head of every trial-running command's output: DIR/scenario.resolved.yaml and
-// DIR/trial.json. A diverged run stops here with exit code 3: reported, never written out
-// as data.
+// DIR/trial.json. A diverged or unstable (saturated) run stops here with exit code 3:
+// reported, never written out as data.
 void write_trial_head(const scenarios::TrialLog& log, const scenarios::Scenario& s, const std::filesystem::path& dir,
                       std::string_view command);
 

@@ -39,3 +39,8 @@ foreach(mode IN LISTS batch_modes)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_paths.sh ${mode} $<TARGET_FILE:dyadsim>
                    ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli-${mode})
 endforeach()
+
+# Bad command-line input: exit codes, messages naming key and value, no files (tests/cli/errors.sh).
+add_test(NAME cli.errors
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TARGET_FILE:dyadsim>
+                 ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli-errors)
