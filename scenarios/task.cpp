@@ -189,7 +189,7 @@ std::optional<DecisionScheme> decision_scheme_from_string(std::string_view s) {
 }
 
 void TaskParams::validate() const {
-  require_positive("scroll_speed", scroll_speed);
+  if (!(scroll_speed >= 0.001 && scroll_speed <= 1.0)) reject("scroll_speed", "in [0.001, 1] m/s", scroll_speed);
   require_positive("trial_duration", trial_duration);
   if (!(trial_duration <= 3600.0)) reject("trial_duration", "<= 3600 s (an hour)", trial_duration);
   if (choices_per_trial < 0 || choices_per_trial > 1000)

@@ -66,7 +66,10 @@ std::optional<DecisionType> decision_type_from_string(std::string_view s);
 std::optional<DecisionScheme> decision_scheme_from_string(std::string_view s);
 
 struct TaskParams {
-  double scroll_speed = 0.035;     // m/s, > 0: screen distance ahead = time ahead · speed
+  // m/s, [0.001, 1]: screen distance ahead = time ahead · speed. Below 1 mm/s a screen's
+  // preview reaches far past the trial and the agents' look-ahead grows without use
+  // (1e-300 ran for ever); above 1 m/s the path crosses the screen in a blink.
+  double scroll_speed = 0.035;
   // s, (0, 3600]: up to an hour (the paper's trials are 120 s); the ticks of a trial are
   // also checked against the rig's step (Scenario::validate), so that its log fits in memory.
   double trial_duration = 120.0;

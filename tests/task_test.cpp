@@ -372,8 +372,17 @@ TEST(TaskTest, ValidateRejectsBadValues) {
   p.scroll_speed = std::numeric_limits<double>::quiet_NaN();
   expect_rejected(p, "task.scroll_speed", "nan");
   p = {};
+  p.scroll_speed = 1e-300;  // ran for ever
+  expect_rejected(p, "task.scroll_speed", "1e-300");
+  p = {};
   p.trial_duration = 0.0;
   expect_rejected(p, "task.trial_duration", "got 0");
+  p = {};
+  p.trial_duration = 1e16;  // ran 0 s with ok: true
+  expect_rejected(p, "task.trial_duration", "got 1e+16");
+  p = {};
+  p.choices_per_trial = 2'000'000'000;
+  expect_rejected(p, "task.choices_per_trial", "got 2e+09");
   p = {};
   p.choices_per_trial = 26;  // 26 × 4.7 s > 120 s: no room for BODY parts
   expect_rejected(p, "task.choices_per_trial", "26");
