@@ -1,5 +1,7 @@
 #include "scenarios/scenario.h"
 
+#include "scenarios/scenario_text.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -71,6 +73,7 @@ void visit_fields(S& s, V&& v) {
   v("rig.control_dt", s.rig.control_dt);
   v("rig.substeps", s.rig.substeps);
   v("rig.divergence_speed", s.rig.divergence_speed);
+  v("rig.saturation_limit", s.rig.saturation_limit);
   auto& pid = s.control.coupling.pid;
   v("coupling.pid.kp", pid.kp);
   v("coupling.pid.ki", pid.ki);
@@ -148,16 +151,7 @@ const Schema& schema() {
   return kSchema;
 }
 
-// ---- Numbers as text -----------------------------------------------------------------
-
-// Shortest decimal form that reads back to the same double; YAML's .inf, -.inf, .nan.
-std::string format_number(double v) {
-  if (std::isnan(v)) return ".nan";
-  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
+// ---- Numbers as text (format_number: scenario_text.h) ------------------------------
 
 // A YAML 1.2 core-schema float or int: [-+]digits[.digits][e[-+]digits], .5, 1.,
 // [-+].inf, .nan. Not "nan", "inf", hex or digit separators.
@@ -184,8 +178,11 @@ struct Where {
   int line = -1;       // 0-based line in the source, -1 if none
 };
 
+// A value or name as messages quote it, cut like every echoed value.
+std::string quote(std::string_view text) { return "'" + clip_value(text) + "'"; }
+
 [[noreturn]] void fail(const Where& w, const std::string& what) {
-  std::string msg = w.source + ": " + (w.key.empty() ? "" : w.key + ": ") + what;
+  std::string msg = w.source + ": " + (w.key.empty() ? "" : clip_value(w.key) + ": ") + what;
   if (w.line >= 0) msg += " (line " + std::to_string(w.line + 1) + ")";
   throw ScenarioError(msg);
 }
@@ -195,7 +192,7 @@ std::string describe(const YAML::Node& n) {
   if (n.IsNull()) return "an empty value";
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a map";
-  return (n.Tag() == "?" ? "'" : "the string '") + n.Scalar() + "'";
+  return (n.Tag() == "?" ? "" : "the string ") + quote(n.Scalar());
 }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -216,6 +213,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 // The known key or group nearest to `path`, if near enough to be a likely typo.
 std::string closest_name(const std::string& path) {
   const Schema& sch = schema();
+  if (path.size() > 200) return "";  // no key is that long; spare the quadratic distance
   std::string best;
   std::size_t best_distance = std::max<std::size_t>(2, path.size() / 4) + 1;
   auto consider = [&](const std::string& candidate) {
@@ -237,7 +235,7 @@ std::string closest_name(const std::string& path) {
     parent = path.substr(0, dot);
   std::string best = closest_name(path);
   if (best.empty()) best = closest_name(path.substr(0, dot));
-  std::string msg = "unknown key '" + path + "'";
+  std::string msg = "unknown key " + quote(path);
   msg += !best.empty() ? " (did you mean '" + best + "'?)"
                        : " (expected one of " + sch.children(parent) +
                              (parent.empty() ? "" : " under " + parent) + ")";
@@ -257,7 +255,7 @@ std::string plain_scalar(const YAML::Node& n, const Where& w, const std::string&
 void parse(const YAML::Node& n, const Where& w, double& out) {
   const std::string text = plain_scalar(n, w, "a number");
   const std::optional<double> v = to_double(text);
-  if (!v) fail(w, "expected a number, got '" + text + "'");
+  if (!v) fail(w, "expected a number, got " + quote(text));
   out = *v;
 }
 
@@ -273,7 +271,7 @@ void parse(const YAML::Node& n, const Where& w, T& out) {
   const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
   if (ec != std::errc{} || ptr != digits.data() + digits.size()) {
     const bool too_big = ec == std::errc::result_out_of_range;
-    fail(w, "expected " + expected + ", got '" + text + "'" + (too_big ? " (out of range)" : ""));
+    fail(w, "expected " + expected + ", got " + quote(text) + (too_big ? " (out of range)" : ""));
   }
   out = v;
 }
@@ -282,7 +280,7 @@ void parse(const YAML::Node& n, const Where& w, bool& out) {
   const std::string text = plain_scalar(n, w, "true or false");
   if (text == "true") out = true;
   else if (text == "false") out = false;
-  else fail(w, "expected true or false, got '" + text + "'");
+  else fail(w, "expected true or false, got " + quote(text));
 }
 
 void parse(const YAML::Node& n, const Where& w, std::array<double, 3>& out) {
@@ -302,7 +300,7 @@ void parse(const YAML::Node& n, const Where& w, DecisionScheme& out) {
                                std::string(to_string(DecisionScheme::kIndependent));
   if (!n.IsScalar()) fail(w, "expected " + expected + ", got " + describe(n));
   const std::optional<DecisionScheme> d = decision_scheme_from_string(n.Scalar());
-  if (!d) fail(w, "expected " + expected + ", got '" + n.Scalar() + "'");
+  if (!d) fail(w, "expected " + expected + ", got " + quote(n.Scalar()));
   out = *d;
 }
 
@@ -334,9 +332,9 @@ void walk(const YAML::Node& map, const std::string& prefix, Scenario& s, const s
     if (!kv.first.IsScalar()) fail(w, "expected a key name, got " + describe(kv.first));
     const std::string& name = kv.first.Scalar();
     const std::string path = prefix.empty() ? name : prefix + "." + name;
-    if (!seen.insert(name).second) fail({source, "", w.line}, "duplicate key '" + path + "'");
+    if (!seen.insert(name).second) fail({source, "", w.line}, "duplicate key " + quote(path));
     if (name.find('.') != std::string::npos && (sch.is_key(path) || sch.is_group(path)))
-      fail({source, "", w.line}, "key '" + name + "' must be written as nested maps, not dotted");
+      fail({source, "", w.line}, "key " + quote(name) + " must be written as nested maps, not dotted");
     w.key = path;
     if (sch.is_key(path)) {
       assign(s, path, kv.second, w);
@@ -371,51 +369,14 @@ std::string key_named_by(std::string_view message) {
   return best;
 }
 
-[[noreturn]] void reject(const std::string& field, double value, const std::string& expected) {
-  throw std::invalid_argument(field + " = " + format_number(value) + ": must be " + expected);
-}
-
 }  // namespace
 
-void ProtocolParams::validate() const {
-  if (dyads < 1) reject("protocol.dyads", dyads, "an integer >= 1");
-  if (trials_per_condition < 1)
-    reject("protocol.trials_per_condition", trials_per_condition, "an integer >= 1");
-  if (!(order_a_probability >= 0.0 && order_a_probability <= 1.0))  // NaN fails too
-    reject("protocol.order_a_probability", order_a_probability, "a number in [0, 1]");
-  if (robot_alone_trials < 0) reject("protocol.robot_alone_trials", robot_alone_trials, "an integer >= 0");
-}
-
-void AnalysisParams::validate() const {
-  auto in = [](double v, double lo, double hi, bool lo_open) {
-    return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
-  };
-  if (!in(window, 0.0, 10.0, true)) reject("analysis.window", window, "in (0, 10] s");
-  if (!(in(initiative_fraction, 0.0, 1.0, true) && initiative_fraction < 1.0))
-    reject("analysis.initiative_fraction", initiative_fraction, "in (0, 1)");
-  if (!in(completion_fraction, 0.0, 1.0, true))
-    reject("analysis.completion_fraction", completion_fraction, "in (0, 1]");
-  if (!in(predictor_time, 0.0, window, true))
-    reject("analysis.predictor_time", predictor_time, "in (0, analysis.window] s");
-  if (!in(grid_step, 0.0, predictor_time, true))
-    reject("analysis.grid_step", grid_step, "in (0, analysis.predictor_time] s");
-}
-
-void Scenario::validate() const {
-  rig.validate();
-  control.validate();
-  task.validate();
-  protocol.validate();
-  analysis.validate();
-  humans.validate();
-  robot.validate();
-  // The velocity estimator checks its cutoff against the loop's Nyquist frequency only when
-  // a ClosedLoop is built (the same rule, so a run can never fail on it later).
-  const double nyquist_hz = 0.5 / rig.control_dt;
-  const double cutoff_hz = control.coupling.velocity.cutoff_hz;
-  if (!(cutoff_hz <= nyquist_hz))
-    reject("coupling.velocity.cutoff_hz", cutoff_hz,
-           "<= 1/(2 rig.control_dt) = " + format_number(nyquist_hz) + " Hz");
+std::string format_number(double v) {
+  if (std::isnan(v)) return ".nan";
+  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
 }
 
 Scenario load_scenario_string(std::string_view yaml, std::string_view source_name, const Scenario& base) {
@@ -456,13 +417,13 @@ Scenario load_scenario_file(const std::filesystem::path& file, const Scenario& b
 
 void apply_override(Scenario& scenario, std::string_view assignment) {
   const Schema& sch = schema();
-  Where w{"--set " + std::string(assignment), "", -1};
+  Where w{"--set " + clip_value(assignment), "", -1};
   const std::size_t eq = assignment.find('=');
   if (eq == std::string_view::npos) fail(w, "expected key.path=value (no '=')");
   const std::string key = override_key(assignment);
   if (key.empty()) fail(w, "expected key.path=value (no key before '=')");
   if (sch.is_group(key))
-    fail(w, "'" + key + "' is a group of keys, not a value: set one of " + sch.children(key) + " under it");
+    fail(w, quote(key) + " is a group of keys, not a value: set one of " + sch.children(key) + " under it");
   if (!sch.is_key(key)) fail_unknown(w, key);
   w.key = key;
   const std::string text(assignment.substr(eq + 1));
@@ -470,7 +431,7 @@ void apply_override(Scenario& scenario, std::string_view assignment) {
   try {
     node = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    fail(w, "the value '" + text + "' is not valid YAML: " + e.msg);
+    fail(w, "the value " + quote(text) + " is not valid YAML: " + e.msg);
   }
   assign(scenario, key, node, w);
 }
@@ -486,9 +447,9 @@ Scenario resolve_scenario(const std::filesystem::path& file, std::span<const std
     const std::string key = key_named_by(e.what());
     std::string source;
     for (auto it = overrides.rbegin(); it != overrides.rend() && source.empty(); ++it)
-      if (!key.empty() && override_key(*it) == key) source = "--set " + *it;
+      if (!key.empty() && override_key(*it) == key) source = "--set " + clip_value(*it);
     if (source.empty())
-      for (const std::string& a : overrides) source += (source.empty() ? "--set " : " --set ") + a;
+      for (const std::string& a : overrides) source += (source.empty() ? "--set " : " --set ") + clip_value(a);
     if (source.empty()) source = file.empty() ? "defaults" : file.string();
     throw ScenarioError(source + ": " + e.what());
   }
@@ -519,5 +480,13 @@ std::string to_yaml(const Scenario& scenario) {
 }
 
 std::vector<std::string> scenario_keys() { return schema().keys; }
+
+std::string clip_value(std::string_view text) {
+  constexpr std::size_t kMax = 80;
+  if (text.size() <= kMax) return std::string(text);
+  std::size_t cut = kMax;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // a whole UTF-8 character
+  return std::string(text.substr(0, cut)) + "... (" + std::to_string(text.size()) + " characters)";
+}
 
 }  // namespace dyadsim::scenarios
