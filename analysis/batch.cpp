@@ -30,6 +30,12 @@ ordered_json number(double v) { return std::isfinite(v) ? ordered_json(v) : orde
 ordered_json aggregate(const std::vector<ReplicationResult>& reps) {
   ordered_json a;
   a["replications"] = reps.size();
+  size_t trials = 0, with = 0;  // diverged; written only if there are any (normal outputs unchanged)
+  for (const ReplicationResult& r : reps) {
+    const size_t n = r.summary.contains("diverged_trials") ? r.summary["diverged_trials"].size() : 0;
+    trials += n, with += n > 0;
+  }
+  if (trials > 0) a["diverged"] = {{"trials", trials}, {"replications", with}};
   std::vector<std::string> order;
   std::map<std::string, std::vector<double>> values;
   for (const ReplicationResult& r : reps) {
@@ -64,6 +70,11 @@ ordered_json aggregate(const std::vector<ReplicationResult>& reps) {
 
 void write_aggregate_md(const ordered_json& a, std::ostream& os) {
   os << "# dyadsim batch: " << a["replications"] << " replications\n\n"
+     << (a.contains("diverged") ? "**" + a["diverged"]["trials"].dump() + " trial(s) in " +
+                                      a["diverged"]["replications"].dump() +
+                                      " replication(s) diverged and were not scored** (each replication's "
+                                      "summary.json lists its own).\n\n"
+                                : std::string())
      << "| section | finding | paper | reproduced in |\n|---|---|---|---|\n";
   for (const auto& f : a["findings"]) {
     char buf[32];

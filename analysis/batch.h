@@ -17,7 +17,8 @@ struct ReplicationResult {
 };
 
 // aggregate.json: "replications", "figures" (every numeric leaf of summary.json, by JSON
-// pointer: mean, sd, min, max, n), "findings" (id, statement, paper, fraction reproduced).
+// pointer: mean, sd, min, max, n), "findings" (id, statement, paper, fraction reproduced),
+// and, only if some trials diverged, "diverged": {"trials", "replications"}.
 nlohmann::ordered_json aggregate(const std::vector<ReplicationResult>& reps);
 void write_aggregate_md(const nlohmann::ordered_json& aggregate, std::ostream& os);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "analysis/extract.h"
@@ -11,6 +12,17 @@
 #include "scenarios/protocol.h"
 
 namespace dyadsim::analysis {
+
+std::string describe_diverged(const std::vector<DivergedTrial>& diverged) {
+  std::string s = std::to_string(diverged.size()) + " trial(s) diverged and were not scored: ";
+  for (size_t i = 0; i < diverged.size() && i < 5; ++i) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%g", diverged[i].time);
+    s += (i ? "; " : "") + diverged[i].trial + " at " + t + " s (" + diverged[i].what + ")";
+  }
+  if (diverged.size() > 5) s += "; ...";
+  return s;
+}
 
 Experiment run_experiment(const scenarios::Scenario& sc, const scenarios::AgentFactory& agents, int jobs,
                           int replication, const std::vector<controllers::Condition>& only) {
@@ -94,7 +106,14 @@ Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, in
   if (phase.fit_robot) {
     // Fitted here, not in the human phase: the onset offset depends on this cell's
     // robot.movement_time_s.
-    r.fit = fit_robot_start(phase.experiment.records, sc);
+    try {
+      r.fit = fit_robot_start(phase.experiment.records, sc);
+    } catch (const std::invalid_argument& e) {
+      if (phase.experiment.diverged.empty()) throw;
+      throw DivergedError(describe_diverged(phase.experiment.diverged) + "; so the robot could not be fitted (" +
+                              e.what() + ")",
+                          phase.experiment.diverged);
+    }
     r.scenario.robot.start_time_mean_s = r.fit.start_time_mean_s;
     r.scenario.robot.start_time_sd_s = r.fit.start_time_sd_s;
     r.scenario.validate();

@@ -2,6 +2,7 @@
 // time), extract and score each trial's choices in its worker, and analyse the sample.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,16 @@ struct DivergedTrial {
   std::string trial;
   double time = 0.0;  // s
   std::string what;
+};
+
+// "2 trial(s) diverged and were not scored: d0_HFOP at 3.2 s (what); ..." (the first 5).
+std::string describe_diverged(const std::vector<DivergedTrial>& diverged);
+
+// A run that cannot go on because trials diverged (e.g. no HFOP leader is left to fit the
+// robot to): the message names the diverged trials first.
+struct DivergedError : std::runtime_error {
+  DivergedError(const std::string& what, std::vector<DivergedTrial> d) : std::runtime_error(what), trials(std::move(d)) {}
+  std::vector<DivergedTrial> trials;
 };
 
 struct Experiment {

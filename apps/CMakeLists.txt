@@ -13,11 +13,13 @@ add_executable(dyadsim
   cmd_merge.cpp
   cmd_regress.cpp
   batch_dir.cpp
+  output_set.cpp
   mpi_world.cpp
   scenario_options.cpp
 )
 target_include_directories(dyadsim PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(dyadsim PRIVATE dyadsim_analysis dyadsim_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+find_package(ZLIB REQUIRED)  # CRC-32 of the output manifests (apps/output_set.h)
+target_link_libraries(dyadsim PRIVATE dyadsim_analysis dyadsim_render CLI11::CLI11 nlohmann_json::nlohmann_json ZLIB::ZLIB)
 if(DYADSIM_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
   target_compile_definitions(dyadsim PRIVATE DYADSIM_WITH_MPI)

@@ -1,16 +1,23 @@
 #include "apps/batch_dir.h"
 
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <cerrno>
+#include <cstring>
 #include <iostream>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
 #include "analysis/experiment.h"
 #include "apps/atomic_file.h"
+#include "apps/output_set.h"
 #include "apps/scenario_options.h"
 #include "sim/parallel.h"
 
@@ -25,12 +32,29 @@ double now_s() {
 }
 
 // An error names its replication: the others are recorded, and a rerun retries this one.
+// Diverged trials stop the batch (exit code 3) unless it is asked to keep going.
 analysis::Reproduction reproduce_replication(const scenarios::Scenario& sc, const BatchSpec& spec, int r, int jobs) {
+  const std::string which = "replication " + std::to_string(r) + ": ";
+  analysis::Reproduction run;
   try {
-    return analysis::reproduce(sc, spec.scripted, jobs, spec.robot_fit, r);
+    run = analysis::reproduce(sc, spec.scripted, jobs, spec.robot_fit, r);
+  } catch (const analysis::DivergedError& e) {
+    throw analysis::DivergedError(which + e.what(), e.trials);
   } catch (const std::exception& e) {
-    throw std::runtime_error("replication " + std::to_string(r) + ": " + e.what());
+    throw std::runtime_error(which + e.what());
   }
+  if (!run.experiment.diverged.empty() && !spec.keep_going)
+    throw analysis::DivergedError(which + analysis::describe_diverged(run.experiment.diverged) +
+                                      " (--keep-going goes on past them)",
+                                  run.experiment.diverged);
+  return run;
+}
+
+// The names a batch folder holds; anything else means it is not one.
+bool batch_entry(const std::string& name) {
+  static const std::regex pattern(
+      R"((scenario\.resolved\.yaml|batch\.json|shard\.json|batch\.lock|aggregate\.json|aggregate\.md)(\.partial)?|rep_\d{4,}(\.partial.*)?)");
+  return std::regex_match(name, pattern);
 }
 
 }  // namespace
@@ -63,8 +87,48 @@ std::filesystem::path replication_dir(const std::filesystem::path& dir, int r) {
   return dir / name;
 }
 
+void check_batch_folder(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::exists(dir, ec)) return;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw std::invalid_argument(dir.string() + " exists and is not a folder: use another --out");
+  if (const auto m = read_text(dir / kManifest))
+    throw std::invalid_argument(dir.string() + " holds a `dyadsim " +
+                                ordered_json::parse(*m, nullptr, false).value("command", "?") +
+                                "` run, not a batch: use another --out");
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (!batch_entry(entry.path().filename().string()))
+      throw std::invalid_argument(dir.string() + " is not a batch folder (it holds " +
+                                  entry.path().filename().string() + "): use another --out");
+}
+
+BatchLock::BatchLock(const std::filesystem::path& dir, std::string_view command) {
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "batch.lock";
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot open " + path.string() + ": " + std::strerror(errno));
+  struct flock lock {};
+  lock.l_type = F_WRLCK;
+  lock.l_whence = SEEK_SET;
+  if (::fcntl(fd_, F_SETLK, &lock) == 0) return;
+  struct flock holder {};
+  holder.l_type = F_WRLCK;
+  holder.l_whence = SEEK_SET;
+  const bool known = ::fcntl(fd_, F_GETLK, &holder) == 0 && holder.l_type != F_UNLCK;
+  ::close(fd_);
+  std::cerr << "dyadsim " << command << ": " << dir.string() << " is in use by another dyadsim process"
+            << (known ? " (pid " + std::to_string(holder.l_pid) + ")" : std::string()) << ", which holds "
+            << path.string() << ": wait for it to end, or stop it, then rerun\n";
+  throw CLI::RuntimeError(4);
+}
+
+BatchLock::~BatchLock() {
+  if (fd_ >= 0) ::close(fd_);  // releases the lock
+}
+
 void prepare_batch_dir(const std::filesystem::path& dir, const scenarios::Scenario& sc, const BatchSpec& spec,
                        const Shard& shard) {
+  check_batch_folder(dir);
   std::filesystem::create_directories(dir);
   const std::string yaml = scenarios::to_yaml(sc);
   // A resumed run must be the same batch: mixing two scenarios' replications in one
@@ -72,26 +136,48 @@ void prepare_batch_dir(const std::filesystem::path& dir, const scenarios::Scenar
   if (const auto old = read_text(dir / "scenario.resolved.yaml"); old && *old != yaml)
     throw std::invalid_argument(dir.string() + " holds a batch of another scenario (its scenario.resolved.yaml "
                                 "differs): use another --out, or the scenario it was run with");
+  int had = 0;
   if (const auto old = read_text(dir / "batch.json")) {
     ordered_json was = ordered_json::parse(*old), now = batch_manifest(spec);
+    had = was.value("replications", 0);
     was.erase("replications"), now.erase("replications");
     if (was != now)
       throw std::invalid_argument(dir.string() + " holds a batch run with " + was.dump() + ", not " + now.dump());
   }
+  if (had > spec.replications)
+    throw std::invalid_argument(dir.string() + " holds a batch of " + std::to_string(had) + " replications; -n " +
+                                std::to_string(spec.replications) +
+                                " would drop some from its aggregate: rerun with -n " + std::to_string(had) +
+                                " or more, or use another --out");
   const ordered_json shard_json = {{"index", shard.index}, {"of", shard.of}};
   const auto old_shard = read_text(dir / "shard.json");
   const bool started = std::filesystem::exists(dir / "batch.json");
   const std::string was = old_shard ? "shard " + ordered_json::parse(*old_shard).dump() : "an unsharded batch";
   const std::string is = shard.of > 1 ? "shard " + shard_json.dump() : "an unsharded batch";
   if (started && was != is) throw std::invalid_argument(dir.string() + " holds " + was + ", not " + is);
+  // What an interrupted run left: its unfinished replications and files. The caller holds
+  // the lock, so no other process is writing them.
+  static const std::regex leftover(R"(rep_\d{4,}\.partial.*|.*\.partial)");
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (std::regex_match(entry.path().filename().string(), leftover)) std::filesystem::remove_all(entry.path());
+  if (had != spec.replications) {  // an extended batch: the old aggregate no longer describes it
+    std::filesystem::remove(dir / "aggregate.md");
+    std::filesystem::remove(dir / "aggregate.json");
+  }
   write_resolved_scenario(sc, dir);
   write_file_atomic(dir / "batch.json", [&](std::ostream& os) { os << batch_manifest(spec).dump(2) << '\n'; });
   if (shard.of > 1)
     write_file_atomic(dir / "shard.json", [&](std::ostream& os) { os << shard_json.dump(2) << '\n'; });
 }
 
-std::optional<std::string> finished_replication(const std::filesystem::path& dir, int r) {
-  return read_text(replication_dir(dir, r) / "summary.json");
+std::optional<std::string> finished_replication(const std::filesystem::path& dir, int r, std::string* problem) {
+  const auto rep = replication_dir(dir, r);
+  if (!std::filesystem::exists(rep)) return std::nullopt;
+  if (std::optional<std::string> bad = verify_output_set(rep)) {
+    if (problem) *problem = *bad;
+    return std::nullopt;
+  }
+  return read_text(rep / "summary.json");
 }
 
 std::string replication_summary(const scenarios::Scenario& sc, const BatchSpec& spec, int r, int jobs) {
@@ -101,18 +187,18 @@ std::string replication_summary(const scenarios::Scenario& sc, const BatchSpec& 
 std::string run_replication(const std::filesystem::path& dir, const scenarios::Scenario& sc, const BatchSpec& spec,
                             int r, int jobs) {
   const auto final_dir = replication_dir(dir, r);
-  const auto partial = std::filesystem::path(final_dir.string() + ".partial");
-  std::filesystem::remove_all(partial);  // what an interrupted run left: redone
-  std::filesystem::create_directories(partial);
+  std::filesystem::remove_all(final_dir);  // not finished (checked by the caller): redone
+  OutputSet rep(final_dir, "replication", "", SetKind::kReplication);
   const analysis::Reproduction run = reproduce_replication(sc, spec, r, jobs);
   if (!run.experiment.diverged.empty())
-    std::cerr << "dyadsim batch: replication " << r << ": " << run.experiment.diverged.size()
-              << " trial(s) diverged and were not scored (listed in its summary.json)\n";
+    std::cerr << "dyadsim batch: replication " << r << ": " << analysis::describe_diverged(run.experiment.diverged)
+              << " (listed in its summary.json)\n";
   const std::string summary = run.analysis.summary.dump(2) + '\n';
-  write_file_atomic(partial / "choices.csv",
+  write_file_atomic(rep / "choices.csv",
                     [&](std::ostream& os) { analysis::write_choices_csv(run.experiment.records, run.analysis, os); });
-  write_file_atomic(partial / "summary.json", [&](std::ostream& os) { os << summary; });
-  std::filesystem::rename(partial, final_dir);
+  fault_point("batch", "replication");
+  write_file_atomic(rep / "summary.json", [&](std::ostream& os) { os << summary; });
+  rep.commit();
   return summary;
 }
 
@@ -125,6 +211,7 @@ analysis::ReplicationResult parse_replication(const std::string& summary_text) {
 
 void write_batch_aggregate(const std::filesystem::path& dir, const std::vector<analysis::ReplicationResult>& reps) {
   const ordered_json agg = analysis::aggregate(reps);
+  fault_point("batch", "aggregate");
   write_file_atomic(dir / "aggregate.json", [&](std::ostream& os) { os << agg.dump(2) << '\n'; });
   write_file_atomic(dir / "aggregate.md", [&](std::ostream& os) { analysis::write_aggregate_md(agg, os); });
   analysis::write_aggregate_md(agg, std::cout);

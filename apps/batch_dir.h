@@ -25,6 +25,9 @@ struct BatchSpec {
   int replications = 20;
   bool scripted = false;
   bool robot_fit = true;
+  // Not in batch.json (it changes no result): record a replication whose trials diverged
+  // and go on, instead of stopping with exit code 3.
+  bool keep_going = false;
 };
 nlohmann::ordered_json batch_manifest(const BatchSpec& spec);  // batch.json
 
@@ -36,9 +39,30 @@ struct Shard {
 // "i/N" with 0 <= i < N; throws std::invalid_argument naming the value.
 Shard parse_shard(const std::string& text);
 
+// Refuses (std::invalid_argument) a DIR that holds anything but a batch: another command's
+// run, or files that are not a batch's.
+void check_batch_folder(const std::filesystem::path& dir);
+
+// The lock of a batch folder (a POSIX record lock on DIR/batch.lock, released by the kernel
+// however the holder ends). If another process holds it, prints which (its pid) and exits
+// with code 4.
+class BatchLock {
+ public:
+  BatchLock(const std::filesystem::path& dir, std::string_view command);
+  ~BatchLock();
+  BatchLock(const BatchLock&) = delete;
+  BatchLock& operator=(const BatchLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 // Creates DIR or checks that it holds a batch of the same scenario and spec (a resumed run),
-// and writes its scenario.resolved.yaml, batch.json (and shard.json for a shard). Throws
-// std::invalid_argument naming what differs.
+// removes what an interrupted run left (rep_NNNN.partial-<pid>/, *.partial files), and
+// writes its scenario.resolved.yaml, batch.json (and shard.json for a shard). A larger
+// replication count extends the batch (its old aggregate is removed first); a smaller
+// one is refused, since it would drop finished replications from the aggregate. Throws
+// std::invalid_argument naming what differs. The caller holds the folder's BatchLock.
 void prepare_batch_dir(const std::filesystem::path& dir, const scenarios::Scenario& sc, const BatchSpec& spec,
                        const Shard& shard);
 
@@ -47,15 +71,20 @@ std::filesystem::path replication_dir(const std::filesystem::path& dir, int r);
 // A file's whole content, or nothing if it cannot be read.
 std::optional<std::string> read_text(const std::filesystem::path& p);
 
-// Replication r's summary.json text, if it finished; a partial replication is not there.
-std::optional<std::string> finished_replication(const std::filesystem::path& dir, int r);
+// Replication r's summary.json text, if it finished and its files match its manifest. If
+// rep_NNNN/ is there but does not match, nullopt, and *problem says what is wrong
+// ("rep_0001/summary.json: truncated (12 of 3456 bytes)").
+std::optional<std::string> finished_replication(const std::filesystem::path& dir, int r,
+                                                std::string* problem = nullptr);
 
-// Runs replication r and records it in DIR/rep_NNNN (written aside and renamed: a kill
-// leaves nothing under the final name). Returns its summary.json text.
+// Runs replication r and records it in DIR/rep_NNNN (an OutputSet: written aside with its
+// manifest, and renamed: a kill leaves nothing under the final name). Returns its
+// summary.json text. A replication whose trials diverged throws analysis::DivergedError
+// naming them, unless spec.keep_going.
 std::string run_replication(const std::filesystem::path& dir, const scenarios::Scenario& sc, const BatchSpec& spec,
                             int r, int jobs);
 
-// The same replication, kept in memory only (regress).
+// The same replication, kept in memory only (regress); diverged trials as above.
 std::string replication_summary(const scenarios::Scenario& sc, const BatchSpec& spec, int r, int jobs);
 
 // A finished replication's result from its summary.json text. Every path (fresh, resumed,

@@ -7,6 +7,7 @@
 
 #include "apps/batch_dir.h"
 #include "apps/commands.h"
+#include "apps/diverged.h"
 #include "apps/mpi_world.h"
 #include "apps/scenario_options.h"
 
@@ -32,7 +33,12 @@ void run_batch(const Options& o, const MpiWorld* mpi) {
   const Shard mine = mpi ? Shard{mpi->rank(), mpi->size()} : in_files;
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, default_jobs() / local_ranks());
 
-  if (!mpi || mpi->rank() == 0) prepare_batch_dir(o.out, sc, spec, in_files);
+  std::optional<BatchLock> lock;  // held to the end; under MPI by rank 0 for all the ranks
+  if (!mpi || mpi->rank() == 0) {
+    check_batch_folder(o.out);  // before the lock file is made in it
+    lock.emplace(o.out, "batch");
+    prepare_batch_dir(o.out, sc, spec, in_files);
+  }
   if (mpi) mpi->barrier();  // the folder is checked and ready before any rank writes in it
 
   int owned = 0;
@@ -45,10 +51,12 @@ void run_batch(const Options& o, const MpiWorld* mpi) {
     std::vector<int> pending;
     for (int r = 0; r < spec.replications; ++r) {
       if (!mine.owns(r)) continue;
-      if (std::optional<std::string> done = finished_replication(o.out, r)) {
+      std::string problem;
+      if (std::optional<std::string> done = finished_replication(o.out, r, &problem)) {
         by_r[r] = std::move(*done);
         progress.done(r, false);
       } else {
+        if (!problem.empty()) std::cerr << label << ": " << problem << ": redone\n";
         pending.push_back(r);
       }
     }
@@ -70,7 +78,16 @@ void run_batch(const Options& o, const MpiWorld* mpi) {
       for (const auto& e : nlohmann::ordered_json::parse(part)) by_r[e[0].get<int>()] = e[1].get<std::string>();
   }
   std::vector<analysis::ReplicationResult> reps;
-  for (const auto& [r, text] : by_r) reps.push_back(parse_replication(text));
+  std::string diverged;  // replications recorded with diverged trials (by an earlier --keep-going run)
+  for (const auto& [r, text] : by_r) {
+    reps.push_back(parse_replication(text));
+    if (!reps.back().summary.value("diverged_trials", nlohmann::ordered_json::array()).empty())
+      diverged += (diverged.empty() ? "" : ", ") + replication_dir("", r).string();
+  }
+  if (!diverged.empty() && !spec.keep_going)
+    throw analysis::DivergedError("trials diverged in " + diverged +
+                                      " (recorded by a --keep-going run): rerun with --keep-going to aggregate them",
+                                  {});
   write_batch_aggregate(o.out, reps);
 }
 
@@ -93,10 +110,12 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--shard", o->shard, "i/N: run only the replications r with r % N == i (0 <= i < N)");
   cmd->add_flag("--no-robot-fit", o->no_fit, "Keep the scenario's robot start times");
   cmd->add_flag("--scripted", o->spec.scripted, "Scripted agents on every handle");
+  cmd->add_flag("--keep-going", o->spec.keep_going,
+                "Record replications whose trials diverged and go on (default: stop with exit code 3)");
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->callback([o] {
     const std::unique_ptr<MpiWorld> mpi = MpiWorld::join();
-    if (!mpi) return run_batch(*o, nullptr);
+    if (!mpi) return exit_3_on_divergence("batch", [&] { run_batch(*o, nullptr); });
     try {
       run_batch(*o, mpi.get());
     } catch (const std::exception& e) {  // one rank's error must not leave the others waiting

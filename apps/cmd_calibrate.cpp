@@ -5,6 +5,7 @@
 #include "analysis/calibrate.h"
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
+#include "apps/output_set.h"
 #include "apps/scenario_options.h"
 
 namespace dyadsim::apps {
@@ -36,9 +37,10 @@ void add_calibrate_command(CLI::App& app) {
     analysis::CalibrationSpec spec = analysis::load_calibration_spec(o->targets);
     if (o->evaluations) spec.evaluations = *o->evaluations;
     if (o->replications) spec.replications = *o->replications;
-    std::filesystem::create_directories(o->out);
-    // The log is appended as the search goes, so an interrupted run keeps what it did.
-    const auto log_path = o->out / "calibration.csv";
+    OutputSet out(o->out, "calibrate", scenarios::to_yaml(start) + "\n--targets " + o->targets.string());
+    // The log is appended as the search goes: an interrupted run's is in the staging folder
+    // (DIR.partial-<pid>) until the next run into DIR removes it.
+    const auto log_path = out / "calibration.csv";
     std::ofstream log(log_path, std::ios::trunc);
     log << "evaluation,accepted,loss";
     for (const auto& p : spec.parameters) log << ',' << p.key;
@@ -55,10 +57,14 @@ void add_calibrate_command(CLI::App& app) {
           for (double v : s.values) log << ',', num(v);
           for (double v : s.simulated) log << ',', num(v);
           log << '\n' << std::flush;
+          if (!log) throw std::runtime_error("error while writing " + log_path.string());
           std::cerr << "dyadsim calibrate: evaluation " << s.evaluation + 1 << "/" << spec.evaluations
                     << " loss " << s.loss << (s.accepted ? " (best)" : "") << '\n';
         });
-    write_file_atomic(o->out / "calibrated.yaml", [&](std::ostream& os) { os << scenarios::to_yaml(r.best); });
+    log.close();
+    if (!log) throw std::runtime_error("error while writing " + log_path.string());
+    write_file_atomic(out / "calibrated.yaml", [&](std::ostream& os) { os << scenarios::to_yaml(r.best); });
+    out.commit();
     std::cout << "dyadsim calibrate: best loss " << r.best_loss << " after " << r.steps.size()
               << " evaluations; scenario written to " << (o->out / "calibrated.yaml").string() << '\n';
   });

@@ -5,6 +5,7 @@
 
 #include "apps/batch_dir.h"
 #include "apps/commands.h"
+#include "apps/output_set.h"
 
 namespace dyadsim::apps {
 
@@ -59,25 +60,33 @@ void add_merge_command(CLI::App& app) {
     const scenarios::Scenario sc = scenarios::load_scenario_string(yaml, (o->shards.front() / "scenario.resolved.yaml").string());
     const auto b = nlohmann::ordered_json::parse(batch);
     const BatchSpec spec{b["replications"].get<int>(), b["agents"] == "scripted", b["robot_fit"].get<bool>()};
-    prepare_batch_dir(o->out, sc, spec, Shard{});
+    // The merged folder is built aside and replaces --out whole: a failed or killed merge
+    // leaves --out as it was, and a later merge keeps nothing of an earlier one.
+    check_batch_folder(o->out);
+    if (const auto old = read_text(o->out / "scenario.resolved.yaml"); old && *old != yaml)
+      throw std::invalid_argument(o->out.string() + " holds a batch of another scenario (its scenario.resolved.yaml "
+                                  "differs): use another --out");
+    std::optional<BatchLock> out_lock;
+    if (std::filesystem::exists(o->out)) out_lock.emplace(o->out, "merge");
+    OutputSet merged(o->out, "merge", "", SetKind::kBatchFolder);
+    const BatchLock lock(merged.dir(), "merge");  // its batch.lock, as a batch folder has
+    prepare_batch_dir(merged.dir(), sc, spec, Shard{});
     std::vector<analysis::ReplicationResult> reps;
     for (int r = 0; r < spec.replications; ++r) {
       const ShardDir& sd = by_index.at(r % of);
-      const std::optional<std::string> text = finished_replication(sd.dir, r);
+      const std::string rerun = ": rerun its dyadsim batch --shard " + std::to_string(sd.shard.index) + "/" +
+                                std::to_string(of) + " (it redoes what is not finished)";
+      std::string problem;
+      const std::optional<std::string> text = finished_replication(sd.dir, r, &problem);
+      if (!problem.empty()) throw std::invalid_argument((sd.dir / problem).string() + rerun);
       if (!text)
-        throw std::invalid_argument("replication " + std::to_string(r) + " is not finished in " + sd.dir.string() +
-                                    ": rerun its dyadsim batch --shard " + std::to_string(sd.shard.index) + "/" +
-                                    std::to_string(of));
-      const auto from = replication_dir(sd.dir, r), to = replication_dir(o->out, r);
-      if (!std::filesystem::exists(to)) {  // copied aside, then renamed: a kill leaves no half copy
-        const auto partial = std::filesystem::path(to.string() + ".partial");
-        std::filesystem::remove_all(partial);
-        std::filesystem::copy(from, partial, std::filesystem::copy_options::recursive);
-        std::filesystem::rename(partial, to);
-      }
+        throw std::invalid_argument("replication " + std::to_string(r) + " is not finished in " + sd.dir.string() + rerun);
+      std::filesystem::copy(replication_dir(sd.dir, r), replication_dir(merged.dir(), r),
+                            std::filesystem::copy_options::recursive);
       reps.push_back(parse_replication(*text));
     }
-    write_batch_aggregate(o->out, reps);
+    write_batch_aggregate(merged.dir(), reps);
+    merged.commit();
   });
 }
 

@@ -6,6 +6,7 @@
 
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
+#include "apps/output_set.h"
 #include "controllers/probe.h"
 #include "sim/kinematics.h"
 
@@ -23,9 +24,9 @@ ordered_json optional_json(const std::optional<T>& v) {
 void run_probe_command(const controllers::ProbeSpec& spec, const std::filesystem::path& out) {
   const sim::RigParams rig;
   const controllers::ControlParams control;
+  OutputSet set(out, "probe", "");  // the rig's defaults: every probe folder is of one scenario
   const controllers::ProbeResult r = controllers::run_probe(rig, control, spec);
-  std::filesystem::create_directories(out);
-  apps::write_file_atomic(out / "probe.csv", [&](std::ostream& os) { controllers::write_probe_csv(r, os); });
+  apps::write_file_atomic(set / "probe.csv", [&](std::ostream& os) { controllers::write_probe_csv(r, os); });
 
   ordered_json j;
   j["condition"] = controllers::to_string(spec.condition);
@@ -55,7 +56,8 @@ void run_probe_command(const controllers::ProbeSpec& spec, const std::filesystem
               {"encoder_step_at_tip_m", sim::encoder_step_tip(rig.handle)},
               {"control_dt_s", rig.control_dt},
               {"substeps", rig.substeps}};
-  apps::write_file_atomic(out / "probe.json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+  apps::write_file_atomic(set / "probe.json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+  set.commit();
 
   std::cout << j.dump(2) << '\n';
   if (r.diagnostics.diverged) {

@@ -8,6 +8,7 @@
 #include "apps/atomic_file.h"
 #include "apps/batch_dir.h"
 #include "apps/commands.h"
+#include "apps/diverged.h"
 #include "apps/scenario_options.h"
 
 namespace dyadsim::apps {
@@ -18,7 +19,7 @@ void add_regress_command(CLI::App& app) {
     std::filesystem::path baseline;
     std::optional<int> replications;
     int jobs = default_jobs();
-    bool update = false, tolerance = false, scripted = false, no_fit = false;
+    bool update = false, tolerance = false, scripted = false, no_fit = false, keep_going = false;
     double alpha = 0.01;
   };
   auto o = std::make_shared<Options>();
@@ -28,7 +29,7 @@ void add_regress_command(CLI::App& app) {
       "baseline: exactly (default; identical seeds give identical figures), or with --tolerance,\n"
       "where a figure changed only if its distribution over the replications moved beyond the\n"
       "seed-to-seed spread (Welch, Benjamini-Hochberg over the figures). --update writes the baseline.\n"
-      "Exit code 0: the same, 1: changed (the diff is printed), 2: could not run.");
+      "Exit code 0: the same, 1: changed (the diff is printed), 2: could not run, 3: trials diverged.");
   o->scenario.add_to(*cmd);
   cmd->add_option("--baseline", o->baseline, "Baseline file (JSON)")->required();
   cmd->add_flag("--update", o->update, "Write the baseline from this run instead of comparing");
@@ -38,9 +39,12 @@ void add_regress_command(CLI::App& app) {
   add_jobs_option(*cmd, o->jobs);
   cmd->add_flag("--scripted", o->scripted, "Scripted agents on every handle");
   cmd->add_flag("--no-robot-fit", o->no_fit, "Keep the scenario's robot start times");
+  cmd->add_flag("--keep-going", o->keep_going,
+                "Compare even if trials diverged (default: exit code 3; --update never writes such a baseline)");
   cmd->callback([o] {
     const scenarios::Scenario sc = o->scenario.resolve();
-    BatchSpec spec{.replications = o->replications.value_or(8), .scripted = o->scripted, .robot_fit = !o->no_fit};
+    BatchSpec spec{.replications = o->replications.value_or(8), .scripted = o->scripted, .robot_fit = !o->no_fit,
+                   .keep_going = o->keep_going && !o->update};
     nlohmann::ordered_json baseline;
     if (!o->update) {
       std::ifstream in(o->baseline);
@@ -63,8 +67,15 @@ void add_regress_command(CLI::App& app) {
     std::vector<std::string> texts;
     {
       Progress progress("dyadsim regress", spec.replications);
-      texts = run_replications(rs, o->jobs, progress,
-                               [&](int r, int trial_jobs) { return replication_summary(sc, spec, r, trial_jobs); });
+      texts = exit_3_on_divergence("regress", [&] {
+        try {
+          return run_replications(rs, o->jobs, progress,
+                                  [&](int r, int trial_jobs) { return replication_summary(sc, spec, r, trial_jobs); });
+        } catch (const analysis::DivergedError& e) {
+          if (!o->update) throw;
+          throw analysis::DivergedError(std::string(e.what()) + "; no baseline written from diverged trials", e.trials);
+        }
+      });
     }
     std::vector<nlohmann::ordered_json> summaries;
     for (const std::string& t : texts) summaries.push_back(parse_replication(t).summary);

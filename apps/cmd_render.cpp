@@ -4,10 +4,10 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
+#include "apps/output_set.h"
 #include "apps/scenario_options.h"
 #include "render/render.h"
 #include "render/video.h"
@@ -41,14 +41,6 @@ std::string frame_name(int index) {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%06d.png", index);
   return name;
-}
-
-// Frames of an earlier run in the same folder would mix with this run's.
-void remove_old_frames(const std::filesystem::path& dir) {
-  static const std::regex pattern(R"(frame_\d{6}\.png)");
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (std::regex_match(entry.path().filename().string(), pattern)) std::filesystem::remove(entry.path());
-  }
 }
 
 }  // namespace
@@ -93,6 +85,13 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--video", o->video, "Write a video (e.g. trial.mp4) with ffmpeg instead of PNG frames");
   cmd->callback([o] {
     const scenarios::Scenario s = o->scenario.resolve();
+    if (o->video) {  // the folder is replaced whole at the end: a video inside it would go with the old set
+      const auto video = std::filesystem::absolute(*o->video).lexically_normal().string();
+      const auto dir = std::filesystem::absolute(o->out).lexically_normal().string();
+      if (video.rfind(dir + (dir.ends_with('/') ? "" : "/"), 0) == 0)
+        throw std::invalid_argument("--video " + o->video->string() + ": must not be inside --out " + o->out.string());
+    }
+    OutputSet out(o->out, "render", scenarios::to_yaml(s));
     const auto spec = scenarios::single_trial(s.seed, *controllers::condition_from_string(o->condition));
     render::RenderRequest request;
     parse_size(o->size, request.params);
@@ -120,8 +119,8 @@ void add_render_command(CLI::App& app) {
     // unchanged (the run is the same tick by tick).
     const scenarios::TrialLog log = scenarios::run_trial(
         s, spec, scenarios::make_agents(s), {.keep_samples = true, .max_duration = o->to.value_or(-1.0)});
-    write_trial_head(log, s, o->out, "render");
-    write_file_atomic(o->out / "events.csv", [&](std::ostream& os) { scenarios::write_events_csv(log, os); });
+    write_trial_head_set(log, s, out, "render");
+    write_file_atomic(out / "events.csv", [&](std::ostream& os) { scenarios::write_events_csv(log, os); });
 
     const render::TrialRenderer renderer(*log.task, log, request);
     const auto context = render::make_osmesa_context(request.params.width, request.params.height);
@@ -130,9 +129,9 @@ void add_render_command(CLI::App& app) {
       summary = renderer.render(*context, [&](const render::Image& f, int) { video->write(f); });
       video->finish();
     } else {
-      remove_old_frames(o->out);
       summary = renderer.render(*context, [&](const render::Image& f, int i) {
-        render::write_png(o->out / frame_name(i), f);
+        render::write_png(out / frame_name(i), f);
+        if (i == 1) fault_point("render", "frames");
       });
     }
 
@@ -163,16 +162,17 @@ void add_render_command(CLI::App& app) {
     } else {
       j["output"] = {{"kind", "png"}, {"pattern", "frame_%06d.png"}, {"compression_level", 1}, {"filter", "none"}};
     }
-    write_file_atomic(o->out / "render.json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+    write_file_atomic(out / "render.json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
     // trial.json of a rendered run also records the renderer, so a run that fell back to an
     // unexpected one is visible where the run is described.
     {
-      std::ifstream in(o->out / "trial.json");
+      std::ifstream in(out / "trial.json");
       nlohmann::ordered_json t = nlohmann::ordered_json::parse(in);
       t["gl_renderer"] = summary.gl.renderer;
       t["gl_version"] = summary.gl.version;
-      write_file_atomic(o->out / "trial.json", [&](std::ostream& os) { os << t.dump(2) << '\n'; });
+      write_file_atomic(out / "trial.json", [&](std::ostream& os) { os << t.dump(2) << '\n'; });
     }
+    out.commit();
 
     const double n = std::max(summary.frames, 1);
     std::cout << "dyadsim render: " << o->condition << ", " << summary.frames << " frames of "

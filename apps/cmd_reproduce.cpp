@@ -8,6 +8,8 @@
 #include "analysis/report.h"
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
+#include "apps/diverged.h"
+#include "apps/output_set.h"
 #include "apps/scenario_options.h"
 #include "scenarios/agent_factory.h"
 
@@ -35,29 +37,31 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_flag("--scripted", o->scripted, "Scripted agents on every handle instead of the human and robot models");
   cmd->callback([o] {
     const scenarios::Scenario requested = o->scenario.resolve();
-    std::filesystem::create_directories(o->out);
+    OutputSet out(o->out, "reproduce", scenarios::to_yaml(requested));
 
     const auto start = std::chrono::steady_clock::now();
-    const analysis::Reproduction r = analysis::reproduce(requested, o->scripted, o->jobs, !o->no_fit);
+    const analysis::Reproduction r = exit_3_on_divergence(
+        "reproduce", [&] { return analysis::reproduce(requested, o->scripted, o->jobs, !o->no_fit); });
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const analysis::Experiment& e = r.experiment;
     const analysis::Analysis& a = r.analysis;
     const auto& findings = r.findings;
     std::cerr << "dyadsim reproduce: " << e.trials << " trials simulated, " << e.records.size() << " choices in " << seconds
               << " s (" << o->jobs << " jobs)\n";
-    write_resolved_scenario(r.scenario, o->out);  // with the fitted robot: feeding it back reproduces the run
-    const analysis::PlotResult plots = analysis::write_plots(a, e.records, o->out);
+    write_resolved_scenario(r.scenario, out.dir());  // with the fitted robot: feeding it back reproduces the run
+    fault_point("reproduce", "plots");
+    const analysis::PlotResult plots = analysis::write_plots(a, e.records, out.dir());
     if (!plots.warning.empty()) std::cerr << "dyadsim reproduce: " << plots.warning << '\n';
 
-    write_file_atomic(o->out / "choices.csv", [&](std::ostream& os) { analysis::write_choices_csv(e.records, a, os); });
-    write_file_atomic(o->out / "summary.json", [&](std::ostream& os) { os << a.summary.dump(2) << '\n'; });
-    write_file_atomic(o->out / "report.md", [&](std::ostream& os) { analysis::write_report_md(a.summary, findings, os); });
-    write_file_atomic(o->out / "index.html",
+    write_file_atomic(out / "choices.csv", [&](std::ostream& os) { analysis::write_choices_csv(e.records, a, os); });
+    write_file_atomic(out / "summary.json", [&](std::ostream& os) { os << a.summary.dump(2) << '\n'; });
+    write_file_atomic(out / "report.md", [&](std::ostream& os) { analysis::write_report_md(a.summary, findings, os); });
+    write_file_atomic(out / "index.html",
                       [&](std::ostream& os) { analysis::write_report_html(a.summary, findings, plots.images, os); });
+    out.commit();
     analysis::write_report_md(a.summary, findings, std::cout);
     if (!e.diverged.empty()) {
-      std::cerr << "dyadsim reproduce: " << e.diverged.size() << " trial(s) diverged and were not scored:\n";
-      for (const auto& d : e.diverged) std::cerr << "  " << d.trial << " at " << d.time << " s: " << d.what << '\n';
+      std::cerr << "dyadsim reproduce: " << analysis::describe_diverged(e.diverged) << " (listed in summary.json)\n";
       throw CLI::RuntimeError(3);
     }
   });

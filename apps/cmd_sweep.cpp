@@ -6,12 +6,15 @@
 #include <charconv>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 #include "analysis/batch.h"
 #include "analysis/experiment.h"
 #include "analysis/plots.h"
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
+#include "apps/diverged.h"
+#include "apps/output_set.h"
 #include "apps/scenario_options.h"
 #include "sim/parallel.h"
 
@@ -49,6 +52,12 @@ std::string num(double v) {
   return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
 }
 
+std::string cell_name(size_t c) {
+  char name[32];
+  std::snprintf(name, sizeof name, "cell_%03zu", c);
+  return name;
+}
+
 }  // namespace
 
 void add_sweep_command(CLI::App& app) {
@@ -73,6 +82,9 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->callback([o] {
     const scenarios::Scenario base = o->scenario.resolve();
+    std::string identity = scenarios::to_yaml(base);
+    for (const std::string& g : o->grid) identity += "\n--grid " + g;
+    OutputSet out(o->out, "sweep", identity);
     std::vector<Axis> axes;
     for (const std::string& g : o->grid) axes.push_back(parse_axis(g));
     // The cells: the cartesian product, the last axis fastest.
@@ -102,22 +114,33 @@ void add_sweep_command(CLI::App& app) {
                                                                   std::vector<analysis::ReplicationResult>(o->replications));
     const int at_once = std::min(o->jobs, o->replications), trial_jobs = std::max(1, o->jobs / at_once);
     std::atomic<int> finished{0};
-    sim::parallel_for(o->replications, at_once, [&](size_t r) {
+    auto describe = [&](size_t c) {
+      std::string s;
+      for (const std::string& set : cells[c]) s += (s.empty() ? "" : ", ") + set;
+      return s;
+    };
+    exit_3_on_divergence("sweep", [&] { sim::parallel_for(o->replications, at_once, [&](size_t r) {
       const int rep = static_cast<int>(r);
       std::optional<analysis::HumanPhase> shared;
       if (robot_only) shared = analysis::human_phase(base, false, trial_jobs, true, rep);
       for (size_t c = 0; c < cells.size(); ++c) {
-        const analysis::Reproduction run = shared ? analysis::complete(*shared, scenarios[c], trial_jobs)
-                                                  : analysis::reproduce(scenarios[c], false, trial_jobs, true, rep);
-        results[c][r] = {run.analysis.summary, run.findings};
+        const std::string where = cell_name(c) + " (" + describe(c) + "), replication " + std::to_string(r);
+        try {
+          const analysis::Reproduction run = shared ? analysis::complete(*shared, scenarios[c], trial_jobs)
+                                                    : analysis::reproduce(scenarios[c], false, trial_jobs, true, rep);
+          if (!run.experiment.diverged.empty())
+            std::cerr << "dyadsim sweep: " + where + ": " + analysis::describe_diverged(run.experiment.diverged) + "\n";
+          results[c][r] = {run.analysis.summary, run.findings};
+        } catch (const analysis::DivergedError& e) {
+          throw analysis::DivergedError(where + ": " + e.what(), e.trials);
+        }
       }
       std::cerr << "dyadsim sweep: replication " + std::to_string(r) + " of all " + std::to_string(cells.size()) +
                        " cells done (" + std::to_string(++finished) + "/" + std::to_string(o->replications) + ")" +
                        (robot_only ? ", human trials shared across cells\n" : "\n");
-    });
+    }); });
 
-    std::filesystem::create_directories(o->out);
-    write_resolved_scenario(base, o->out);
+    write_resolved_scenario(base, out.dir());
     std::string csv;
     for (const Axis& a : axes) csv += a.key + ",";
     csv += "hrp_same,hrp_one,hrp_oppo,human_lead_fraction,conflicts_won_by_robot_fraction";
@@ -128,12 +151,11 @@ void add_sweep_command(CLI::App& app) {
     double best_lead_err = INFINITY, best_perf_v = -INFINITY;
     for (size_t c = 0; c < cells.size(); ++c) {
       const auto agg = analysis::aggregate(results[c]);
-      char name[32];
-      std::snprintf(name, sizeof name, "cell_%03zu", c);
-      std::filesystem::create_directories(o->out / name);
+      const std::string name = cell_name(c);
+      std::filesystem::create_directories(out / name);
       nlohmann::ordered_json with_cell = agg;
       with_cell["cell"] = cells[c];
-      write_file_atomic(o->out / name / "aggregate.json", [&](std::ostream& os) { os << with_cell.dump(2) << '\n'; });
+      write_file_atomic(out / name / "aggregate.json", [&](std::ostream& os) { os << with_cell.dump(2) << '\n'; });
       for (const std::string& set : cells[c]) csv += set.substr(set.find('=') + 1) + ",";
       const double same = fig(agg, "/performance/HRP/SAME/mean"), one = fig(agg, "/performance/HRP/ONE/mean"),
                    oppo = fig(agg, "/performance/HRP/OPPO/mean"), lead = fig(agg, "/dominance/human_lead_fraction"),
@@ -145,11 +167,11 @@ void add_sweep_command(CLI::App& app) {
       const double perf = (same + one + oppo) / 3.0;
       if (perf > best_perf_v) best_perf_v = perf, best_perf = c;
     }
-    write_file_atomic(o->out / "sweep.csv", [&](std::ostream& os) { os << csv; });
+    write_file_atomic(out / "sweep.csv", [&](std::ostream& os) { os << csv; });
 
     // Heatmaps of the main figures over a two-key grid (rows: first key, columns: second).
     if (axes.size() == 2) {
-      const auto plots = o->out / "plots";
+      const auto plots = out / "plots";
       std::filesystem::create_directories(plots);
       const std::vector<std::pair<std::string, std::string>> figures = {
           {"hrp_performance", "/performance/HRP/ALL/mean"},
@@ -157,13 +179,14 @@ void add_sweep_command(CLI::App& app) {
           {"conflicts_won_by_robot", "/dominance/conflicts_won_by_robot_fraction"}};
       std::vector<std::pair<std::string, std::string>> scripts;
       for (const auto& [name, pointer] : figures) {
-        std::ofstream d(plots / (name + ".dat"));
+        std::ostringstream d;
         d << "# " << axes[0].key << " index, " << axes[1].key << " index, " << pointer << "\n";
         for (size_t i = 0; i < axes[0].values.size(); ++i) {
           for (size_t k = 0; k < axes[1].values.size(); ++k)
             d << i << ' ' << k << ' ' << num(fig(analysis::aggregate(results[i * axes[1].values.size() + k]), pointer)) << '\n';
           d << '\n';
         }
+        analysis::save(plots / (name + ".dat"), d.str());
         std::string xt, yt;
         for (size_t i = 0; i < axes[0].values.size(); ++i) xt += (i ? ", " : "") + ("'" + axes[0].values[i] + "' ") + std::to_string(i);
         for (size_t k = 0; k < axes[1].values.size(); ++k) yt += (k ? ", " : "") + ("'" + axes[1].values[k] + "' ") + std::to_string(k);
@@ -174,18 +197,14 @@ void add_sweep_command(CLI::App& app) {
       const analysis::PlotResult drawn = analysis::draw_with_gnuplot(plots, scripts);
       if (!drawn.warning.empty()) std::cerr << "dyadsim sweep: " << drawn.warning << '\n';
     }
-    auto describe = [&](size_t c) {
-      std::string s;
-      for (const std::string& set : cells[c]) s += (s.empty() ? "" : ", ") + set;
-      return s;
-    };
     std::string md = "# dyadsim sweep: " + std::to_string(cells.size()) + " cells × " +
                      std::to_string(o->replications) + " replications\n\n" +
                      "- Human-lead fraction closest to the paper's 66 %: **" + describe(best_lead) + "**\n" +
                      "- Highest mean HRP performance: **" + describe(best_perf) + "**\n\n" +
                      "Per cell figures and the power of each comparison (fraction of replications in which it\n"
                      "is reproduced at the protocol's sample size) are in sweep.csv.\n";
-    write_file_atomic(o->out / "sweep.md", [&](std::ostream& os) { os << md; });
+    write_file_atomic(out / "sweep.md", [&](std::ostream& os) { os << md; });
+    out.commit();
     std::cout << md;
   });
 }

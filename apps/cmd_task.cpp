@@ -3,6 +3,7 @@
 
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
+#include "apps/output_set.h"
 #include "apps/scenario_options.h"
 #include "scenarios/protocol.h"
 #include "scenarios/task.h"
@@ -26,9 +27,10 @@ void add_task_command(CLI::App& app) {
     const scenarios::Scenario s = o->scenario.resolve();
     const scenarios::TrialSpec spec = scenarios::single_trial(s.seed, controllers::Condition::kHfop);
     const scenarios::Task task = scenarios::Task::generate(s.task, spec.key(sim::StreamPurpose::kTask));
-    std::filesystem::create_directories(o->out);
-    write_resolved_scenario(s, o->out);
-    write_file_atomic(o->out / "path.csv", [&](std::ostream& os) { scenarios::write_path_csv(task, o->dt, os); });
+    OutputSet out(o->out, "task", scenarios::to_yaml(s));
+    write_resolved_scenario(s, out.dir());
+    write_file_atomic(out / "path.csv", [&](std::ostream& os) { scenarios::write_path_csv(task, o->dt, os); });
+    out.commit();
     std::cout << "dyadsim task: " << task.choices().size() << " choices in " << s.task.trial_duration
               << " s, written to " << (o->out / "path.csv").string() << '\n';
   });

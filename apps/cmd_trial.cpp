@@ -3,6 +3,7 @@
 
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
+#include "apps/output_set.h"
 #include "apps/scenario_options.h"
 #include "scenarios/agent_factory.h"
 #include "scenarios/trial.h"
@@ -31,15 +32,18 @@ void add_trial_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->callback([o] {
     const scenarios::Scenario s = o->scenario.resolve();
+    OutputSet out(o->out, "trial", scenarios::to_yaml(s));
     const auto spec = scenarios::single_trial(s.seed, *controllers::condition_from_string(o->condition));
     const scenarios::TrialLog log =
         scenarios::run_trial(
         s, spec, scenarios::make_agents(s, o->scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel),
         {.keep_samples = o->samples});
-    write_trial_head(log, s, o->out, "trial");
-    write_file_atomic(o->out / "events.csv", [&](std::ostream& os) { scenarios::write_events_csv(log, os); });
+    write_trial_head_set(log, s, out, "trial");
+    write_file_atomic(out / "events.csv", [&](std::ostream& os) { scenarios::write_events_csv(log, os); });
+    fault_point("trial", "samples");
     if (o->samples)
-      write_file_atomic(o->out / "samples.csv", [&](std::ostream& os) { scenarios::write_samples_csv(log, os); });
+      write_file_atomic(out / "samples.csv", [&](std::ostream& os) { scenarios::write_samples_csv(log, os); });
+    out.commit();
     std::cout << "dyadsim trial: " << o->condition << ", " << log.duration << " s simulated, "
               << log.events.size() << " events, written to " << o->out.string() << '\n';
   });

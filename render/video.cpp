@@ -33,6 +33,16 @@ struct IgnoreSigpipe {
   void (*previous)(int);
 };
 
+// ffmpeg interrupted (Ctrl-C, kill): this process stops the same way, exit code 128 + signal,
+// rather than reporting a failed video as if ffmpeg had merely erred.
+void stop_if_interrupted(int status) {
+  if (status != -1 && WIFSIGNALED(status) &&
+      (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM || WTERMSIG(status) == SIGHUP)) {
+    std::signal(WTERMSIG(status), SIG_DFL);
+    std::raise(WTERMSIG(status));
+  }
+}
+
 }  // namespace
 
 std::filesystem::path find_program(const std::string& program) {
@@ -79,8 +89,14 @@ void VideoEncoder::write(const Image& frame) {
   if (frame.width != width_ || frame.height != height_)
     throw std::invalid_argument("video: frame size differs from the video's");
   const IgnoreSigpipe guard;
-  if (std::fwrite(frame.rgb.data(), 1, frame.rgb.size(), pipe_) != frame.rgb.size())
+  if (std::fwrite(frame.rgb.data(), 1, frame.rgb.size(), pipe_) != frame.rgb.size()) {
+    const int status = ::pclose(pipe_);
+    pipe_ = nullptr;
+    std::error_code ec;
+    std::filesystem::remove(partial_, ec);
+    stop_if_interrupted(status);
     throw std::runtime_error("video: ffmpeg stopped reading frames (see its message above)");
+  }
 }
 
 void VideoEncoder::finish() {
@@ -91,6 +107,7 @@ void VideoEncoder::finish() {
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::error_code ec;
     std::filesystem::remove(partial_, ec);
+    stop_if_interrupted(status);
     throw std::runtime_error("video: ffmpeg failed (exit status " +
                              std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ") writing " +
                              file_.string());

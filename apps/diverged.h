@@ -1,0 +1,26 @@
+// Divergence in a multi-trial command is reported as dyadsim trial reports it: named
+// first, with exit code 3.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <string_view>
+
+#include "analysis/experiment.h"
+
+namespace dyadsim::apps {
+
+// Runs f; a divergence that stopped the run (analysis::DivergedError) is printed as
+// "dyadsim COMMAND: ..." and becomes exit code 3.
+template <class F>
+auto exit_3_on_divergence(std::string_view command, F&& f) {
+  try {
+    return f();
+  } catch (const analysis::DivergedError& e) {
+    std::cerr << "dyadsim " << command << ": " << e.what() << '\n';
+    throw CLI::RuntimeError(3);
+  }
+}
+
+}  // namespace dyadsim::apps
