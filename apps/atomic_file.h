@@ -2,6 +2,8 @@
 // interrupted run never leaves a half-written file under the final name.
 #pragma once
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -15,10 +17,10 @@ inline void write_file_atomic(const std::filesystem::path& path,
   const std::filesystem::path tmp = path.string() + ".partial";
   {
     std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-    if (!os) throw std::runtime_error("cannot open " + tmp.string() + " for writing");
+    if (!os) throw std::runtime_error("cannot open " + tmp.string() + " for writing: " + std::strerror(errno));
     write(os);
     os.flush();
-    if (!os) throw std::runtime_error("error while writing " + tmp.string());
+    if (!os) throw std::runtime_error("error while writing " + tmp.string() + ": " + std::strerror(errno));
   }
   std::filesystem::rename(tmp, path);
 }

@@ -39,3 +39,12 @@ foreach(mode IN LISTS batch_modes)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_paths.sh ${mode} $<TARGET_FILE:dyadsim>
                    ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli-${mode})
 endforeach()
+
+# Faults: kills at every write phase, a full disk, corrupted resume and merge, two batches
+# at once (tests/cli/faults.sh; exit 77: skipped, e.g. no permission to mount a tmpfs).
+foreach(mode IN ITEMS trial reproduce render batch resume merge lock disk)
+  add_test(NAME cli.faults.${mode}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults.sh ${mode} $<TARGET_FILE:dyadsim>
+                   ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/faults-${mode})
+  set_tests_properties(cli.faults.${mode} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
