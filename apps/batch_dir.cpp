@@ -92,10 +92,12 @@ void check_batch_folder(const std::filesystem::path& dir) {
   if (!std::filesystem::exists(dir, ec)) return;
   if (!std::filesystem::is_directory(dir, ec))
     throw std::invalid_argument(dir.string() + " exists and is not a folder: use another --out");
-  if (const auto m = read_text(dir / kManifest))
+  if (const auto m = read_text(dir / kManifest)) {
+    const ordered_json j = ordered_json::parse(*m, nullptr, false);
     throw std::invalid_argument(dir.string() + " holds a `dyadsim " +
-                                ordered_json::parse(*m, nullptr, false).value("command", "?") +
+                                (j.is_object() ? j.value("command", "?") : std::string("?")) +
                                 "` run, not a batch: use another --out");
+  }
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     if (!batch_entry(entry.path().filename().string()))
       throw std::invalid_argument(dir.string() + " is not a batch folder (it holds " +
