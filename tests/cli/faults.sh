@@ -35,6 +35,11 @@ whole() {
   present=$(cd "$1" && find . -type f ! -name manifest.json | sed 's|^\./||' | sort)
   [ "$listed" = "$present" ] || fail "$1: files differ from its manifest: [$present] vs [$listed]"
 }
+# Waits until process $1 is stopped (by a DYADSIM_FAULT_AT=...:stop hook).
+stopped() {
+  i=0
+  while [ "$(cut -d' ' -f3 /proc/$1/stat 2> /dev/null)" != T ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+}
 same() { diff -r "$1" "$2" > /dev/null || fail "$2 differs from $1"; }
 
 trial() { "$dyadsim" trial --scenario "$scenario" "$@"; }
@@ -99,6 +104,16 @@ render)
     killed_at $phase $R --out p
     same p.before p
   done
+  # Interrupted while frames are written: exit code 143, the old set whole, no frame or
+  # .partial left in it; the rerun cleans up. (SIGTERM: a background job of a
+  # non-interactive shell ignores SIGINT.)
+  env DYADSIM_FAULT_AT=render.frames:stop "$dyadsim" $R --out p > /dev/null 2>&1 &
+  pid=$!
+  stopped $pid
+  kill -TERM $pid && kill -CONT $pid
+  rc=0; wait $pid || rc=$?
+  [ $rc = 143 ] || fail "render interrupted by SIGTERM: exit code $rc, not 143"
+  same p.before p
   run $R --from 0.1 --out p
   whole p && clean p
   test ! -e p/frame_000003.png || fail "an earlier run's frame survived"
@@ -166,11 +181,10 @@ lock)
   run batch $S -n 2 --out ref
   DYADSIM_FAULT_AT=batch.replication:stop "$dyadsim" batch $S -n 2 --jobs 1 --out b > /dev/null 2>&1 &
   pid=$!
-  i=0
-  while [ "$(cut -d' ' -f3 /proc/$pid/stat 2> /dev/null)" != T ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+  stopped $pid
   expect 4 "in use by another dyadsim process (pid $pid)" "$dyadsim" batch $S -n 2 --out b
   kill -9 $pid
-  wait $pid || true
+  wait $pid 2> /dev/null || true
   run batch $S -n 2 --out b  # the lock died with its holder; the stale staging is cleaned
   same ref b && clean b
   echo "lock: a second batch names the holder's pid and exits 4" ;;
