@@ -35,19 +35,18 @@ double now_s() {
 // Diverged trials stop the batch (exit code 3) unless it is asked to keep going.
 analysis::Reproduction reproduce_replication(const scenarios::Scenario& sc, const BatchSpec& spec, int r, int jobs) {
   const std::string which = "replication " + std::to_string(r) + ": ";
-  analysis::Reproduction run;
   try {
-    run = analysis::reproduce(sc, spec.scripted, jobs, spec.robot_fit, r);
+    analysis::Reproduction run = analysis::reproduce(sc, spec.scripted, jobs, spec.robot_fit, r);
+    if (!run.experiment.diverged.empty() && !spec.keep_going)
+      throw analysis::DivergedError(
+          analysis::describe_diverged(run.experiment.diverged) + " (--keep-going goes on past them)",
+          run.experiment.diverged);
+    return run;
   } catch (const analysis::DivergedError& e) {
     throw analysis::DivergedError(which + e.what(), e.trials);
   } catch (const std::exception& e) {
     throw std::runtime_error(which + e.what());
   }
-  if (!run.experiment.diverged.empty() && !spec.keep_going)
-    throw analysis::DivergedError(which + analysis::describe_diverged(run.experiment.diverged) +
-                                      " (--keep-going goes on past them)",
-                                  run.experiment.diverged);
-  return run;
 }
 
 // The names a batch folder holds; anything else means it is not one.

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 
 #include "apps/atomic_file.h"
 #include "apps/batch_dir.h"
@@ -59,9 +60,9 @@ std::optional<FileSum> file_sum(const fs::path& p) {
   if (!f) return std::nullopt;
   FileSum s;
   uLong crc = ::crc32(0L, Z_NULL, 0);
-  static thread_local unsigned char buf[1 << 16];
-  for (size_t n; (n = std::fread(buf, 1, sizeof buf, f.get())) > 0;) {
-    crc = ::crc32(crc, buf, static_cast<uInt>(n));
+  std::vector<unsigned char> buf(1 << 16);
+  for (size_t n; (n = std::fread(buf.data(), 1, buf.size(), f.get())) > 0;) {
+    crc = ::crc32(crc, buf.data(), static_cast<uInt>(n));
     s.bytes += n;
   }
   if (std::ferror(f.get())) return std::nullopt;
