@@ -24,7 +24,7 @@ namespace {
 using testing::HasSubstr;
 
 // Constants, in one place.
-constexpr std::size_t kKeyCount = 49 + 2 * agents::kTraitCount + 13;    // fields of a Scenario, counted by hand from the headers
+constexpr std::size_t kKeyCount = 49 + 2 * agents::kTraitCount + 12;    // fields of a Scenario, counted by hand from the headers
 constexpr int kSmokeChoices = 3;         // smoke.yaml: one fork of each decision type
 constexpr double kOdd = 0.1 + 0.2;       // 0.30000000000000004: needs all 17 digits
 const std::filesystem::path kScenarioDir = std::filesystem::path(DYADSIM_SOURCE_DIR) / "scenarios";
