@@ -8,6 +8,7 @@ add_library(dyadsim_analysis
   report.cpp
   plots.cpp
   experiment.cpp
+  robot_fit.cpp
   calibrate.cpp
   batch.cpp
   regress.cpp

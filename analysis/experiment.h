@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "analysis/report.h"
+#include "analysis/robot_fit.h"
 #include "analysis/summary.h"
 #include "scenarios/scenario.h"
 #include "scenarios/trial.h"
@@ -34,6 +35,7 @@ struct DivergedError : std::runtime_error {
 struct Experiment {
   std::vector<ChoiceRecord> records;   // every recorded choice, in protocol order
   std::vector<DivergedTrial> diverged; // reported, never scored
+  std::vector<double> alone_body_rms;  // m, each ALONE subject's BODY tracking error
   int trials = 0;
 };
 
@@ -44,32 +46,6 @@ Experiment run_experiment(const scenarios::Scenario& sc, const scenarios::AgentF
 }  // namespace dyadsim::analysis
 
 namespace dyadsim::analysis {
-
-// The robot's free parameters fitted from the human-human data, as the paper did ("based on
-// the average and standard deviation of the human behavior data"), from the analysed HFOP
-// leaders that were told the side the dyad took (docs/robot.md, "Fitted from the humans"):
-//  - movement time: each leader's own reach, from its start (X_TH, 30 % of X_MAX) to the
-//    completion threshold (90 % of X_MAX), is the part of a minimum-jerk reach between the
-//    two fractions; the robot's movement time is the median over the leaders (a median: a
-//    leader held back in a conflict reaches late, and is no measure of a reach);
-//  - start time: the leaders' crossing times, mean and SD, the onset set earlier by the time
-//    the fitted minimum-jerk reach takes to cover X_TH;
-//  - CHOICE stiffness: the humans' (the population's mean finger stiffness). The paper's
-//    robot is "designed to model human"; an impedance stiffer than its partner's would hold
-//    an initiating human back until it gives up, one softer would be dragged around.
-struct RobotFit {
-  int n = 0;                         // leaders the start time came from
-  double leader_mean_s = 0.0, leader_sd_s = 0.0;
-  int reaches = 0;                   // leaders the movement time came from
-  double movement_time_s = 0.0;      // the robot's fitted movement time
-  double onset_offset_s = 0.0;       // subtracted from the crossing mean
-  double start_time_mean_s = 0.0, start_time_sd_s = 0.0;  // the robot's fitted parameters
-  double choice_stiffness_N_m = 0.0;
-};
-RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const scenarios::Scenario& sc);
-// The robot.* keys the fit sets: a sweep over one of them would be overwritten in every cell.
-inline constexpr std::array<std::string_view, 4> kRobotFittedKeys = {
-    "robot.start_time_mean_s", "robot.start_time_sd_s", "robot.movement_time_s", "robot.choice_stiffness_N_m"};
 
 // One replication end to end, as `dyadsim reproduce` and `dyadsim batch` run it: the
 // experiment, its analysis (summary.json with the robot fit and any diverged trials), and

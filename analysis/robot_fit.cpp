@@ -1,0 +1,129 @@
+#include "analysis/robot_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "analysis/stats.h"
+#include "scenarios/agent_factory.h"
+#include "scenarios/protocol.h"
+
+namespace dyadsim::analysis {
+
+namespace {
+
+// The fraction u of a minimum-jerk reach's duration at which it has covered `frac` of its
+// distance: s(u) = 10u³ − 15u⁴ + 6u⁵ = frac, by bisection (s is increasing on [0, 1]).
+double min_jerk_time_fraction(double frac) {
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 60; ++i) {
+    const double u = 0.5 * (lo + hi);
+    (u * u * u * (10 - 15 * u + 6 * u * u) < frac ? lo : hi) = u;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The robot's BODY stiffness search: from a limp 1 N/m (measured: 9.3 mm BODY error, seed
+// 1) to the validated maximum, 12 halvings on a log scale (within 0.2 % of the stiffness).
+constexpr double kBodyStiffnessMin = 1.0, kBodyStiffnessMax = 5000.0;  // N/m
+constexpr int kBodySearchSteps = 12;
+constexpr double kBodyProbeDuration = 30.0;  // s, a robot-alone BODY run
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The BODY error falls as the stiffness rises: bisection on log(k) for the stiffness at
+// which the robot alone matches `target` (m), clamped to the search range.
+double fit_body_stiffness(const scenarios::Scenario& sc, double target, int replication) {
+  if (robot_body_rms(sc, kBodyStiffnessMax, replication) >= target) return kBodyStiffnessMax;
+  if (robot_body_rms(sc, kBodyStiffnessMin, replication) <= target) return kBodyStiffnessMin;
+  double lo = std::log(kBodyStiffnessMin), hi = std::log(kBodyStiffnessMax);
+  for (int i = 0; i < kBodySearchSteps; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (robot_body_rms(sc, std::exp(mid), replication) > target ? lo : hi) = mid;
+  }
+  return std::exp(0.5 * (lo + hi));
+}
+
+}  // namespace
+
+RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<double>& alone_body_rms,
+                   const scenarios::Scenario& sc, int replication) {
+  const double u_start = min_jerk_time_fraction(sc.analysis.initiative_fraction);
+  const double u_done = min_jerk_time_fraction(sc.analysis.completion_fraction);
+  const double x_done = sc.analysis.completion_fraction * sc.task.x_max;
+  std::vector<double> leaders, reaches;
+  for (const ChoiceRecord& r : records) {
+    if (r.condition != controllers::Condition::kHfop || (r.training && !sc.analysis.include_training) || r.leader < 0)
+      continue;
+    const int l = r.leader;
+    if (r.told[l] == 0 || r.told[l] != r.chosen || !std::isfinite(r.start_time[l])) continue;
+    leaders.push_back(r.start_time[l]);
+    // The leader's own handle reaching the completion threshold, after its start.
+    const std::vector<double>& x = r.window.position[l];
+    for (size_t k = 0; k < x.size(); ++k)
+      if (r.window.time(k) > r.start_time[l] && x[k] * r.chosen >= x_done) {
+        reaches.push_back((r.window.time(k) - r.start_time[l]) / (u_done - u_start));
+        break;
+      }
+  }
+  RobotFit f;
+  f.n = static_cast<int>(leaders.size());
+  f.reaches = static_cast<int>(reaches.size());
+  if (f.n < 2 || f.reaches < 1)
+    throw std::invalid_argument("robot fit: " + std::to_string(f.n) + " informed HFOP leader(s) with a start time and " +
+                                std::to_string(f.reaches) +
+                                " with a completed reach, 2 and 1 needed: more dyads or choices, or --no-robot-fit");
+  const Summary s = summarize(leaders);
+  f.leader_mean_s = s.mean;
+  f.leader_sd_s = s.sd;
+  f.movement_time_s = median(reaches);
+  f.onset_offset_s = u_start * f.movement_time_s;
+  f.start_time_mean_s = std::max(0.0, f.leader_mean_s - f.onset_offset_s);
+  f.start_time_sd_s = f.leader_sd_s;
+  f.choice_stiffness_N_m = sc.humans["stiffness"].mean;
+  f.body_stiffness_N_m = sc.robot.body_stiffness_N_m;
+  if (!alone_body_rms.empty()) {
+    f.alone_body_rms_m = summarize(alone_body_rms).mean;
+    f.body_stiffness_N_m = fit_body_stiffness(sc, f.alone_body_rms_m, replication);
+    f.body_rms_m = robot_body_rms(sc, f.body_stiffness_N_m, replication);
+  }
+  return f;
+}
+
+std::vector<double> body_tracking_rms(const scenarios::TrialLog& log) {
+  std::vector<double> out;
+  for (int u = 0; u < log.topology.group_count; ++u) {
+    const int h = log.topology.groups[u].handles[0];
+    double sum = 0.0;
+    size_t n = 0;
+    for (const scenarios::TrialSample& s : log.samples)
+      if (s.time > 1.0 && s.path.kind == scenarios::SegmentKind::kBody) {
+        sum += (s.cursor[h] - s.path.centre) * (s.cursor[h] - s.path.centre);
+        ++n;
+      }
+    if (n > 0) out.push_back(std::sqrt(sum / static_cast<double>(n)));
+  }
+  return out;
+}
+
+double robot_body_rms(const scenarios::Scenario& sc, double body_stiffness_N_m, int replication) {
+  scenarios::Scenario probe = sc;
+  probe.task.choices_per_trial = 0;
+  probe.task.trial_duration = kBodyProbeDuration;
+  probe.robot.body_stiffness_N_m = body_stiffness_N_m;
+  scenarios::TrialSpec spec = scenarios::single_trial(sc.seed, controllers::Condition::kRobotAlone);
+  spec.replication = replication;
+  const scenarios::TrialLog log =
+      scenarios::run_trial(probe, spec, scenarios::make_agents(probe, scenarios::AgentKind::kModel), {.keep_samples = true});
+  if (!log.ok())
+    throw std::invalid_argument("robot fit: the robot alone diverged tracking BODY at robot.body_stiffness_N_m = " +
+                                std::to_string(body_stiffness_N_m) + " (" + log.diagnostics.what + ")");
+  return body_tracking_rms(log).at(0);
+}
+
+}  // namespace dyadsim::analysis

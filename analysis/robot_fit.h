@@ -1,0 +1,57 @@
+// The robot partner fitted from the synthetic humans (docs/robot.md, "Fitted from the humans").
+#pragma once
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "analysis/choice.h"
+#include "scenarios/scenario.h"
+#include "scenarios/trial.h"
+
+namespace dyadsim::analysis {
+
+// The robot's free parameters fitted from the human-human data, as the paper did ("based on
+// the average and standard deviation of the human behavior data"), from the analysed HFOP
+// leaders that were told the side the dyad took (docs/robot.md, "Fitted from the humans"):
+//  - movement time: each leader's own reach, from its start (X_TH, 30 % of X_MAX) to the
+//    completion threshold (90 % of X_MAX), is the part of a minimum-jerk reach between the
+//    two fractions; the robot's movement time is the median over the leaders (a median: a
+//    leader held back in a conflict reaches late, and is no measure of a reach);
+//  - start time: the leaders' crossing times, mean and SD, the onset set earlier by the time
+//    the fitted minimum-jerk reach takes to cover X_TH;
+//  - BODY stiffness: the one at which the robot alone tracks BODY with the error of the
+//    humans alone (the paper's "not too perfect to be human"), searched by bisection on
+//    short robot-alone BODY runs of this replication (robot_body_rms);
+//  - CHOICE stiffness: the humans' (the population's mean finger stiffness). The paper's
+//    robot is "designed to model human"; an impedance stiffer than its partner's would hold
+//    an initiating human back until it gives up, one softer would be dragged around.
+struct RobotFit {
+  int n = 0;                         // leaders the start time came from
+  double leader_mean_s = 0.0, leader_sd_s = 0.0;
+  int reaches = 0;                   // leaders the movement time came from
+  double movement_time_s = 0.0;      // the robot's fitted movement time
+  double onset_offset_s = 0.0;       // subtracted from the crossing mean
+  double start_time_mean_s = 0.0, start_time_sd_s = 0.0;  // the robot's fitted parameters
+  double choice_stiffness_N_m = 0.0;
+  double alone_body_rms_m = 0.0;     // the humans' ALONE BODY error, the target
+  double body_rms_m = 0.0;           // the robot's, at the fitted stiffness
+  double body_stiffness_N_m = 0.0;
+};
+// `alone_body_rms`: Experiment::alone_body_rms of the human phase (empty: the BODY
+// stiffness is kept).
+RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<double>& alone_body_rms,
+                   const scenarios::Scenario& sc, int replication);
+
+// The BODY tracking error (RMS of cursor − path centre over the BODY rows after the first
+// second, m) of each unit of a trial, in unit order.
+std::vector<double> body_tracking_rms(const scenarios::TrialLog& log);
+// The robot alone's BODY error at a BODY stiffness (N/m): a 30 s ROBOT_ALONE run without
+// choices, of this replication. Throws if it diverges.
+double robot_body_rms(const scenarios::Scenario& sc, double body_stiffness_N_m, int replication);
+// The robot.* keys the fit sets: a sweep over one of them would be overwritten in every cell.
+inline constexpr std::array<std::string_view, 5> kRobotFittedKeys = {"robot.start_time_mean_s", "robot.start_time_sd_s",
+                                                              "robot.movement_time_s", "robot.choice_stiffness_N_m",
+                                                              "robot.body_stiffness_N_m"};
+
+}  // namespace dyadsim::analysis
