@@ -125,11 +125,19 @@ int first_difference(const SubjectRun& a, const SubjectRun& b) {
   return -1;
 }
 
+// A subject whose own start comes `start` s after the CHOICE start (at 1 s), give or take 10 ms.
+HumanTraits starting_at(double start) {
+  HumanTraits tr;
+  tr.start_mean = start;
+  tr.start_sd = 0.01;
+  return tr;
+}
+double still(double) { return 0.0; }
+
 TEST(Human, SeesTheCursorExactlyOneVisualDelayLate) {
   HumanTraits tr;
   tr.visual_delay = 0.12;
   const int step = 500;  // the cursor jumps 5 mm at tick 500 (BODY: the visual correction sees it)
-  auto still = [](double) { return 0.0; };
   const SubjectRun a = run_subject(tr, Side::kNone, 1000, still, still);
   const SubjectRun b = run_subject(tr, Side::kNone, 1000, [&](double t) { return t >= step * kDt - 1e-9 ? 0.005 : 0.0; }, still);
   EXPECT_EQ(first_difference(a, b), step + 120);
@@ -143,7 +151,6 @@ TEST(Human, FeelsTheHandleForceExactlyOneHapticDelayLate) {
   tr.start_mean = 1.4;  // its own start is long after the push
   tr.start_sd = 0.01;
   const int push = 1500;
-  auto still = [](double) { return 0.0; };
   const SubjectRun a = run_subject(tr, Side::kNone, 2000, still, still);
   const SubjectRun b = run_subject(tr, Side::kNone, 2000, still, [&](double t) { return t >= push * kDt - 1e-9 ? -2.0 : 0.0; });
   EXPECT_EQ(first_difference(a, b), push + 70);
@@ -159,11 +166,8 @@ auto pulls(int side) {
 
 TEST(Human, JoinsAPartnerWhoTakesTheInitiativeFirstWhateverItsOwnSide) {
   // Told "right", waiting at a choice (its own start long after the partner's pull): the
-  // first to move decides, so it goes with the partner either way, and says why.
-  HumanTraits tr;
-  tr.start_mean = 1.4;
-  tr.start_sd = 0.01;
-  auto still = [](double) { return 0.0; };
+  // first to move decides, so it goes with the partner either way.
+  const HumanTraits tr = starting_at(1.4);
   const SubjectRun right = run_subject(tr, Side::kRight, 1800, still, pulls(+1));
   const SubjectRun left = run_subject(tr, Side::kRight, 1800, still, pulls(-1));
   EXPECT_EQ(right.mode, "following");
@@ -179,11 +183,8 @@ TEST(Human, JoinsAPartnerWhoTakesTheInitiativeFirstWhateverItsOwnSide) {
 TEST(Human, OnceItHasStartedItInsistsAgainstAPartnerGoingTheOtherWay) {
   // Its own start comes first (0.2 s after the CHOICE start at 1 s): a partner pulling
   // left afterwards is a conflict, settled by the yield rule, not by following.
-  HumanTraits tr;
-  tr.start_mean = 0.2;
-  tr.start_sd = 0.01;
+  HumanTraits tr = starting_at(0.2);
   tr.yield_time = 1.0;  // not within this run
-  auto still = [](double) { return 0.0; };
   const SubjectRun r = run_subject(tr, Side::kRight, 1800, still, pulls(-1));
   EXPECT_EQ(r.mode, "leading");
   EXPECT_GT(r.force.back(), 0.0);
@@ -191,13 +192,11 @@ TEST(Human, OnceItHasStartedItInsistsAgainstAPartnerGoingTheOtherWay) {
 
 TEST(Human, WithoutInformationItGoesWhereItFeelsThePartnerGoingInsteadOfResisting) {
   // A partner's pull too small to count as an initiative (goal 2.4 mm off, under the
-  // 6.25 mm of detect_fraction): informed, the subject holds the centre against it;
-  // uninformed, its intent moves toward the estimated goal, so it pushes back far less.
-  HumanTraits tr;
-  tr.start_mean = 1.4;
-  tr.start_sd = 0.01;
+  // 6.25 mm of detect_fraction): informed, the subject aims at the centre, where the still
+  // handle is, and pushes nothing; uninformed, it aims at the estimated goal, and pushes
+  // toward it.
+  HumanTraits tr = starting_at(1.4);
   tr.noise_floor = tr.noise_fraction = tr.intent_noise = 0.0;
-  auto still = [](double) { return 0.0; };
   auto small_pull = [](double t) { return t > 1.5 ? -0.6 : 0.0; };  // N: goal 0.6 / 250 = 2.4 mm
   const SubjectRun informed = run_subject(tr, Side::kRight, 1900, still, small_pull);
   const SubjectRun uninformed = run_subject(tr, Side::kNone, 1900, still, small_pull);
