@@ -2,7 +2,8 @@
 //
 // Perception (only what a subject could perceive): the screen (the path ahead and the
 // subject's own highlight), the cursor through a visual delay, its own hand, and the force
-// through the handle through a haptic delay.
+// through the handle through a haptic delay, with perceptual noise. From hand and force it
+// estimates where its partner wants to go (partner_estimate.h; Takagi et al. 2017).
 //
 // Action: the hand holds an impedance (stiffness, damping, a force limit) around an
 // intended position; the command passes through muscle activation (first order) and
@@ -11,15 +12,15 @@
 //   BODY: the intended position is the path a little ahead (preview) plus a slow
 //   correction of the seen tracking error.
 //   CHOICE: an initiative process. The subject draws a start time from its own normal
-//   distribution (relative to the CHOICE start, the fork − 1 s). If it sees (cursor) or
-//   feels (force) the partner initiate first, it follows; otherwise, at its start time,
-//   it leads toward its side with a minimum-jerk movement (Flash & Hogan 1985). A
-//   follower joins with a quicker catch-up reach (follow_time). If the
-//   partner initiates toward the other side than its own highlight, it insists: it leads
-//   toward its side at once, and the yield rule settles the conflict. Without
-//   information (ONE) it waits longer for the partner, then picks a side. Under conflict
-//   it persists, or yields when the force it must push with stays above its yield force
-//   for its yield time (its assertiveness).
+//   distribution (relative to the CHOICE start, the fork − the straight part). If it
+//   notices the partner's initiative first (the partner's estimated goal leaves the centre
+//   line), it follows, whatever its highlight: the first to move decides. A follower joins
+//   with a quicker catch-up reach (follow_time) and does not hold the partner back.
+//   Otherwise, at its start time, it leads toward its side with a minimum-jerk movement
+//   (Flash & Hogan 1985). Without information (ONE) it waits longer, aiming where it feels
+//   the partner going, then picks a side. When both have started toward opposite sides it
+//   persists, or yields when the force it must push with stays above its yield force for
+//   its yield time (its assertiveness).
 //   ALONE: the initiative process is the dyad's. A subject told it is alone has nobody to
 //   signal to or wait for: it picks its branch (its highlight, or either without
 //   information) and tracks it as drawn, as it tracks BODY.
