@@ -141,9 +141,15 @@ double Human::act(const Observation& obs) {
       // where the subject itself aims (a partner that only follows the subject's own
       // wander is not taking an initiative). Without information the subject aims where
       // the partner goes, so then only the centre line counts.
-      const double centre = screen.path(t).centre, goal_now = partner_.goal();
-      const double off_centre = goal_now - centre, off_own = goal_now - (side_ == 0 ? centre : intent_);
-      const double goal = off_centre * off_own <= 0.0 ? 0.0 : std::abs(off_centre) < std::abs(off_own) ? off_centre : off_own;
+      // (The estimate as felt, without the forward model's extrapolation: a velocity
+      // estimate amplifies noise, and the BODY part just before the CHOICE leaves speed
+      // in it.)
+      const double centre = screen.path(t).centre, felt_goal = partner_.goal();
+      const double off_centre = felt_goal - centre, off_own = felt_goal - (side_ == 0 ? centre : intent_);
+      // Both beyond the threshold, on the same side: the smaller of the two counts.
+      const double goal = off_centre * off_own <= 0.0                    ? 0.0
+                          : std::abs(off_centre) < std::abs(off_own) ? off_centre
+                                                                     : off_own;
       const int partner = std::abs(goal) > traits_.detect_fraction * ctx_.x_max ? (goal > 0 ? 1 : -1) : 0;
       if (partner != 0) {
         // The partner took the initiative before the subject did: it joins the movement
