@@ -2,6 +2,10 @@
 add_library(dyadsim_agents
   scripted.cpp
   human.cpp
+  human_machine.cpp
+  human_motor.cpp
+  human_perception.cpp
+  machine.cpp
   partner_estimate.cpp
   population.cpp
   robot.cpp

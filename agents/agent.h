@@ -9,11 +9,20 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string_view>
 
 namespace dyadsim::agents {
 
+// A side of the fork: the one type for a highlight, a target, a choice made (every folder
+// above agents/ uses it). The screen axis points right.
 enum class Side { kNone, kLeft, kRight };
+// −1 left, +1 right, 0 none: the side as a direction along the screen axis (also its code in
+// the CSV files).
+constexpr double sign(Side s) { return s == Side::kRight ? 1.0 : s == Side::kLeft ? -1.0 : 0.0; }
+constexpr Side other(Side s) { return s == Side::kLeft ? Side::kRight : s == Side::kRight ? Side::kLeft : Side::kNone; }
+// The side of the centre line a position is on (kNone exactly on it).
+constexpr Side side_of(double x) { return x > 0 ? Side::kRight : x < 0 ? Side::kLeft : Side::kNone; }
 
 // The CHOICE's timing, as the subjects were told it and as the task draws it (paper: "a
 // straight line lasting one second, followed by a fork"). The task owns it
@@ -67,6 +76,10 @@ class Agent {
   // How many transitions so far: a transition that keeps the mode (a follower switching
   // side) is logged too. Agents without one report only mode changes.
   virtual std::uint64_t transitions() const { return 0; }
+  // The agent's whole state, as a copy that acts from here on exactly as this one would
+  // (its random stream included): how a trial is snapshotted (scenarios/trial.h). An agent
+  // that cannot be copied returns nullptr, and a snapshot of its trial is refused.
+  virtual std::unique_ptr<Agent> clone() const { return nullptr; }
 };
 
 }  // namespace dyadsim::agents

@@ -26,12 +26,16 @@
 //   information) and tracks it as drawn, as it tracks BODY.
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <string_view>
 
 #include "agents/agent.h"
-#include "agents/delay_line.h"
-#include "agents/partner_estimate.h"
+#include "agents/human_machine.h"
+#include "agents/human_motor.h"
+#include "agents/human_perception.h"
+#include "controllers/min_jerk.h"
 #include "sim/random.h"
 
 namespace dyadsim::agents {
@@ -75,56 +79,48 @@ struct HumanContext {
   double x_max = 0.025;         // m, branch offset (seen on the screen)
 };
 
+// The subject: perception (human_perception.h), decision (this class, whose modes and
+// transitions are the table of human_machine.h) and motor (human_motor.h). It is a value:
+// a copy is a snapshot that replays the same ticks bit for bit.
 class Human : public Agent {
  public:
   Human(const HumanTraits& traits, const HumanContext& ctx, sim::Stream rng);
   double act(const Observation& obs) override;
-  std::string_view mode() const override;
-  std::string_view transition_cause() const override { return cause_; }
+  std::string_view mode() const override { return to_string(state_); }
+  std::string_view transition_cause() const override { return cause_ ? to_string(*cause_) : std::string_view{}; }
+  std::uint64_t transitions() const override { return transitions_; }
+  std::unique_ptr<Agent> clone() const override { return std::make_unique<Human>(*this); }
 
-  enum class State { kTrack, kWaiting, kLeading, kFollowing, kDone, kTrackingBranch };
-  State state() const { return state_; }
+  HumanState state() const { return state_; }
   const HumanTraits& traits() const { return traits_; }
 
  private:
-  void set_state(State s, std::string_view cause) {
-    state_ = s;
-    cause_ = cause;
-  }
-  // A minimum-jerk reach that starts with the hand's own velocity (and no acceleration)
-  // and ends at rest on the target: the quintic of Flash & Hogan (1985) with a moving start.
-  // From rest it is exactly the classic reach; joining a movement already under way, it
-  // carries on with it instead of braking it.
-  struct Reach {
-    double x0 = 0.0, v0 = 0.0, x1 = 0.0;  // m, m/s, m
-    double t0 = 0.0, duration = 1.0;      // s
-    double at(double t) const;            // m, equilibrium-point position
-    bool done(double t) const { return t >= t0 + duration; }
-  };
-  void move_to(int side, double t, const Observation& obs, double duration);
-  double intended_position(double t, const Screen& screen);
-  double partner_goal_now() const;  // m
+  void go(Cause cause);
+  void begin_choice(double t, double seen_cursor, const Screen& screen);
+  void decide_initiative(double t, const Observation& obs);
+  void negotiate(double t, const HumanPerception::Percept& seen, const Observation& obs);
+  void move_to(Side side, double t, const Observation& obs, double duration);
+  double aim(double t, const Screen& screen) const;        // m, the intended position
+  double seen_target(double t, const Screen& screen) const;  // m, what the visual correction aims at
 
   HumanTraits traits_;
   HumanContext ctx_;
   sim::Stream rng_;
-  DelayLine seen_cursor_, seen_cursor_before_, felt_force_, felt_hand_;
-  PartnerEstimate partner_;      // the partner's goal, from touch (partner_estimate.h)
-  State state_ = State::kTrack;
-  std::string_view cause_;
+  HumanPerception perception_;
+  HumanMotor motor_;
+  HumanState state_ = HumanState::kTrack;
+  std::optional<Cause> cause_;
+  std::uint64_t transitions_ = 0;
   // The current choice.
   double fork_ = 0.0;             // s, fork row time
   double start_time_ = 0.0;       // s, own initiative time (absolute)
   double cursor_at_start_ = 0.0;  // m, seen cursor at the CHOICE start
-  int side_ = 0;                  // −1, +1 once committed
-  std::optional<Reach> reach_;
+  Side side_ = Side::kNone;       // its highlight, then the side it is committed to
+  // A minimum-jerk reach of the intent (controllers/min_jerk.h), from the hand's own
+  // position and velocity: from rest the classic reach; joining a movement under way, it
+  // carries on with it instead of braking it.
+  std::optional<controllers::MinJerk> reach_;
   double yield_timer_ = 0.0;      // s above the yield force
-  // Motor state.
-  double correction_ = 0.0;       // m, integrated visual correction
-  double intent_ = 0.0;           // m, the intended position (the neural command), last tick
-  double equilibrium_ = 0.0;      // m, the activated intent: the hand's equilibrium point
-  double wander_ = 0.0;           // m, intent noise (Ornstein-Uhlenbeck)
-  double force_ = 0.0;            // N, at the handle
 };
 
 }  // namespace dyadsim::agents

@@ -29,8 +29,6 @@ void require(bool ok, const char* field, double value, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("robot.") + field + " = " + shortest(value) + ": must be " + what);
 }
 
-Side other(Side s) { return s == Side::kLeft ? Side::kRight : Side::kLeft; }
-double sign(Side s) { return s == Side::kLeft ? -1.0 : 1.0; }
 
 }  // namespace
 

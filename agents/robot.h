@@ -96,6 +96,7 @@ class Robot : public Agent {
   std::string_view mode() const override { return to_string(state_); }
   std::string_view transition_cause() const override;
   std::uint64_t transitions() const override { return transitions_; }
+  std::unique_ptr<Agent> clone() const override { return std::make_unique<Robot>(*this); }
 
   // What the robot intends (for tests, logs and plots; none of it is perceived).
   RobotState state() const { return state_; }

@@ -22,6 +22,7 @@ class ScriptedAgent : public Agent {
   explicit ScriptedAgent(const ScriptedParams& p);
   double act(const Observation& obs) override;
   std::string_view mode() const override { return mode_; }
+  std::unique_ptr<Agent> clone() const override { return std::make_unique<ScriptedAgent>(*this); }
   // The position it aims at, given its screen.
   double target(const Screen& screen, double t) const;
 

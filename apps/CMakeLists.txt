@@ -6,6 +6,7 @@ add_executable(dyadsim
   cmd_scenario.cpp
   cmd_reproduce.cpp
   cmd_robot.cpp
+  cmd_human.cpp
   cmd_render.cpp
   cmd_calibrate.cpp
   cmd_batch.cpp

@@ -12,6 +12,7 @@ void add_trial_command(CLI::App& app);
 void add_scenario_command(CLI::App& app);
 void add_reproduce_command(CLI::App& app);
 void add_robot_command(CLI::App& app);
+void add_human_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 void add_batch_command(CLI::App& app);

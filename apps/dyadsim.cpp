@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   dyadsim::apps::add_scenario_command(app);
   dyadsim::apps::add_reproduce_command(app);
   dyadsim::apps::add_robot_command(app);
+  dyadsim::apps::add_human_command(app);
   dyadsim::apps::add_render_command(app);
   dyadsim::apps::add_calibrate_command(app);
   dyadsim::apps::add_batch_command(app);

@@ -49,6 +49,14 @@ void Scenario::validate() const {
   analysis.validate();
   humans.validate();
   robot.validate();
+  // The paper defines taking the initiative once: a displacement over 30 % of the way from
+  // the start to the branch. The robot detects its partner's initiative with it and the
+  // analysis finds the first crossing (1C) and fits the robot's start with it: one fact,
+  // so two keys that disagree are refused rather than silently measuring another thing.
+  if (robot.initiative_fraction != analysis.initiative_fraction)
+    reject("robot.initiative_fraction", robot.initiative_fraction,
+           "equal to analysis.initiative_fraction = " + format_number(analysis.initiative_fraction) +
+               " (the paper's one definition of initiative; set both)");
   // The velocity estimator checks its cutoff against the loop's Nyquist frequency only when
   // a ClosedLoop is built (the same rule, so a run can never fail on it later).
   const double nyquist_hz = 0.5 / rig.control_dt;

@@ -22,13 +22,6 @@ agents::PathSample TaskScreen::path(double t) const {
   return {p.centre, p.left, p.right, p.forked};
 }
 
-agents::Side TaskScreen::highlight(double t) const {
-  switch (task_->highlight(subject_, std::min(t, now_ + horizon_))) {
-    case Highlight::kLeft: return agents::Side::kLeft;
-    case Highlight::kRight: return agents::Side::kRight;
-    case Highlight::kNone: return agents::Side::kNone;
-  }
-  return agents::Side::kNone;
-}
+agents::Side TaskScreen::highlight(double t) const { return task_->highlight(subject_, std::min(t, now_ + horizon_)); }
 
 }  // namespace dyadsim::scenarios

@@ -38,14 +38,15 @@
 #include <string_view>
 #include <vector>
 
+#include "agents/agent.h"
 #include "sim/random.h"
 
 namespace dyadsim::scenarios {
 
 // What the two subjects are told at a fork (paper: SAME / ONE / OPPO).
 enum class DecisionType { kSame, kOne, kOppo };
-// The branch a subject's screen highlights.
-enum class Highlight { kNone, kLeft, kRight };
+// The branch a subject's screen highlights: a Side, the one type for sides (agents/agent.h).
+using Highlight = agents::Side;
 enum class SegmentKind { kBody, kChoice };
 enum class CursorColour { kGreen, kOrange, kRed };
 

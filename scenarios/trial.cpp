@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "agents/scripted.h"
-#include "controllers/closed_loop.h"
-#include "scenarios/screen.h"
 
 namespace dyadsim::scenarios {
 
@@ -29,87 +28,139 @@ void add_task_events(const Task& task, double until, std::vector<TrialEvent>& ou
 
 }  // namespace
 
-TrialLog run_trial(const Scenario& sc, const TrialSpec& spec, const AgentFactory& make_agent,
-                   const TrialOptions& options) {
-  TrialLog log;
-  log.spec = spec;
-  const Task& task = log.task.emplace(Task::generate(sc.task, spec.key(sim::StreamPurpose::kTask)));
-  controllers::ClosedLoop loop(sc.rig, sc.control, spec.condition, spec.key(sim::StreamPurpose::kForceSensorNoise));
-  log.topology = loop.topology();
-  const int handles = log.topology.layout.handles;
-
-  std::vector<TaskScreen> screens;
-  std::vector<std::unique_ptr<agents::Agent>> agents;
+struct TrialRunner::Snapshot {
+  controllers::ClosedLoop::State loop;
+  std::vector<std::shared_ptr<const agents::Agent>> agents;
   std::vector<std::string> modes;
   std::vector<std::uint64_t> transitions;
-  for (int h = 0; h < handles; ++h) {
-    screens.emplace_back(task, info_slot(spec.condition, h));
-    agents.push_back(make_agent(spec, h, log.topology.roles[h]));
-    modes.emplace_back(agents.back()->mode());
-    transitions.push_back(agents.back()->transitions());
-  }
+  std::vector<TrialEvent> agent_events;
+  std::size_t samples = 0;
+  std::int64_t tick = 0;
+  bool diverged = false;
+};
 
-  const double dt = sc.rig.control_dt;
+TrialRunner::TrialRunner(const Scenario& sc, const TrialSpec& spec, const AgentFactory& make_agent,
+                         const TrialOptions& options)
+    : dt_(sc.rig.control_dt), keep_samples_(options.keep_samples) {
+  log_.spec = spec;
+  const Task& task = log_.task.emplace(Task::generate(sc.task, spec.key(sim::StreamPurpose::kTask)));
+  loop_ = std::make_unique<controllers::ClosedLoop>(sc.rig, sc.control, spec.condition,
+                                                    spec.key(sim::StreamPurpose::kForceSensorNoise));
+  log_.topology = loop_->topology();
+  const int handles = log_.topology.layout.handles;
+  for (int h = 0; h < handles; ++h) {
+    screens_.emplace_back(task, info_slot(spec.condition, h));
+    agents_.push_back(make_agent(spec, h, log_.topology.roles[h]));
+    modes_.emplace_back(agents_.back()->mode());
+    transitions_.push_back(agents_.back()->transitions());
+  }
   const double duration = options.max_duration >= 0.0 ? std::min(options.max_duration, sc.task.trial_duration)
                                                       : sc.task.trial_duration;
-  const auto ticks = static_cast<std::int64_t>(std::llround(duration / dt));
-  if (options.keep_samples) log.samples.reserve(static_cast<size_t>(ticks));
-  std::vector<TrialEvent> agent_events;
+  ticks_ = static_cast<std::int64_t>(std::llround(duration / dt_));
+  if (keep_samples_) log_.samples.reserve(static_cast<size_t>(ticks_));
+}
 
+TrialRunner::~TrialRunner() = default;
+
+bool TrialRunner::done() const { return diverged_ || tick_ >= ticks_; }
+double TrialRunner::time() const { return loop_->time(); }
+
+bool TrialRunner::step() {
+  if (done()) return false;
+  const Task& task = *log_.task;
+  const int handles = log_.topology.layout.handles;
   std::array<double, sim::kMaxHandles> force{};
-  for (std::int64_t k = 0; k < ticks; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    for (int h = 0; h < handles; ++h) {
-      screens[h].set_now(t);
-      const sim::HandleTruth hand = loop.rig().handle(h);
-      const agents::Observation obs{.time = t,
-                                    .cursor = loop.cursor(h),
-                                    .hand_position = hand.tip_position,
-                                    .hand_velocity = hand.tip_velocity,
-                                    .handle_force = loop.rig().sensors(h).force,
-                                    .screen = &screens[h]};
-      force[h] = agents[h]->act(obs);
-      const std::string_view mode = agents[h]->mode();
-      if (mode != modes[h] || agents[h]->transitions() != transitions[h]) {
-        transitions[h] = agents[h]->transitions();
-        std::string detail = modes[h] + "->" + std::string(mode);
-        if (const std::string_view cause = agents[h]->transition_cause(); !cause.empty())
-          detail.append(" (").append(cause).append(")");
-        agent_events.push_back({t, "mode", -1, h, std::move(detail)});
-        modes[h] = mode;
-      }
+  const double t = static_cast<double>(tick_) * dt_;
+  for (int h = 0; h < handles; ++h) {
+    screens_[h].set_now(t);
+    const sim::HandleTruth hand = loop_->rig().handle(h);
+    const agents::Observation obs{.time = t,
+                                  .cursor = loop_->cursor(h),
+                                  .hand_position = hand.tip_position,
+                                  .hand_velocity = hand.tip_velocity,
+                                  .handle_force = loop_->rig().sensors(h).force,
+                                  .screen = &screens_[h]};
+    force[h] = agents_[h]->act(obs);
+    const std::string_view mode = agents_[h]->mode();
+    if (mode != modes_[h] || agents_[h]->transitions() != transitions_[h]) {
+      transitions_[h] = agents_[h]->transitions();
+      std::string detail = modes_[h] + "->" + std::string(mode);
+      if (const std::string_view cause = agents_[h]->transition_cause(); !cause.empty())
+        detail.append(" (").append(cause).append(")");
+      agent_events_.push_back({t, "mode", -1, h, std::move(detail)});
+      modes_[h] = mode;
     }
-    const bool ok = loop.tick(force);
-    if (options.keep_samples && ok) {
-      TrialSample s;
-      s.time = loop.time();
-      for (int h = 0; h < handles; ++h) {
-        const sim::HandleTruth hand = loop.rig().handle(h);
-        s.position[h] = hand.tip_position;
-        s.velocity[h] = hand.tip_velocity;
-        s.finger_force[h] = hand.finger_force;
-        s.sensed_force[h] = loop.rig().sensors(h).force;
-        s.motor_torque[h] = hand.motor_torque;
-        s.cursor[h] = loop.cursor(h);
-        s.cursor_velocity[h] = loop.cursor_velocity(h);
-        s.highlight[h] = task.highlight(info_slot(spec.condition, h), s.time);
-      }
-      s.path = task.at(s.time);
-      log.samples.push_back(s);
-    }
-    if (!ok) break;
   }
-  log.duration = loop.time();
-  log.diagnostics = loop.diagnostics();
+  const bool ok = loop_->tick(force);
+  ++tick_;
+  if (keep_samples_ && ok) {
+    TrialSample s;
+    s.time = loop_->time();
+    for (int h = 0; h < handles; ++h) {
+      const sim::HandleTruth hand = loop_->rig().handle(h);
+      s.position[h] = hand.tip_position;
+      s.velocity[h] = hand.tip_velocity;
+      s.finger_force[h] = hand.finger_force;
+      s.sensed_force[h] = loop_->rig().sensors(h).force;
+      s.motor_torque[h] = hand.motor_torque;
+      s.cursor[h] = loop_->cursor(h);
+      s.cursor_velocity[h] = loop_->cursor_velocity(h);
+      s.highlight[h] = task.highlight(info_slot(log_.spec.condition, h), s.time);
+    }
+    s.path = task.at(s.time);
+    log_.samples.push_back(s);
+  }
+  diverged_ = !ok;
+  return true;
+}
 
-  add_task_events(task, log.duration, log.events);
-  log.events.insert(log.events.end(), agent_events.begin(), agent_events.end());
-  if (!log.ok())
-    log.events.push_back({log.diagnostics.time, log.diagnostics.diverged ? "diverged" : "saturated", -1, -1,
-                          log.diagnostics.what});
-  std::stable_sort(log.events.begin(), log.events.end(),
+std::shared_ptr<const TrialRunner::Snapshot> TrialRunner::snapshot() const {
+  auto s = std::make_shared<Snapshot>();
+  s->loop = loop_->state();
+  for (std::size_t h = 0; h < agents_.size(); ++h) {
+    std::unique_ptr<agents::Agent> copy = agents_[h]->clone();
+    if (!copy) throw std::logic_error("trial snapshot: the agent on handle " + std::to_string(h) + " cannot be copied");
+    s->agents.push_back(std::move(copy));
+  }
+  s->modes = modes_;
+  s->transitions = transitions_;
+  s->agent_events = agent_events_;
+  s->samples = log_.samples.size();
+  s->tick = tick_;
+  s->diverged = diverged_;
+  return s;
+}
+
+void TrialRunner::restore(const Snapshot& s) {
+  loop_->set_state(s.loop);
+  for (std::size_t h = 0; h < agents_.size(); ++h) agents_[h] = s.agents[h]->clone();
+  modes_ = s.modes;
+  transitions_ = s.transitions;
+  agent_events_ = s.agent_events;
+  log_.samples.resize(std::min(log_.samples.size(), s.samples));
+  tick_ = s.tick;
+  diverged_ = s.diverged;
+}
+
+TrialLog TrialRunner::finish() {
+  log_.duration = loop_->time();
+  log_.diagnostics = loop_->diagnostics();
+  add_task_events(*log_.task, log_.duration, log_.events);
+  log_.events.insert(log_.events.end(), agent_events_.begin(), agent_events_.end());
+  if (!log_.ok())
+    log_.events.push_back({log_.diagnostics.time, log_.diagnostics.diverged ? "diverged" : "saturated", -1, -1,
+                           log_.diagnostics.what});
+  std::stable_sort(log_.events.begin(), log_.events.end(),
                    [](const TrialEvent& a, const TrialEvent& b) { return a.time < b.time; });
-  return log;
+  return std::move(log_);
+}
+
+TrialLog run_trial(const Scenario& sc, const TrialSpec& spec, const AgentFactory& make_agent,
+                   const TrialOptions& options) {
+  TrialRunner runner(sc, spec, make_agent, options);
+  while (runner.step()) {
+  }
+  return runner.finish();
 }
 
 }  // namespace dyadsim::scenarios

@@ -13,8 +13,10 @@
 #include <vector>
 
 #include "agents/agent.h"
+#include "controllers/closed_loop.h"
 #include "scenarios/protocol.h"
 #include "scenarios/scenario.h"
+#include "scenarios/screen.h"
 #include "scenarios/task.h"
 #include "sim/rig.h"
 
@@ -64,7 +66,47 @@ struct TrialOptions {
   double max_duration = -1.0;  // s: stop early (for quick looks and tests); < 0 = the whole trial
 };
 
+// A whole trial: TrialRunner from the first tick to the last (or the divergence).
 TrialLog run_trial(const Scenario& scenario, const TrialSpec& spec, const AgentFactory& agents,
                    const TrialOptions& options = {});
+
+// A trial as it runs, one 1 kHz tick at a time. snapshot() captures all of it (rig,
+// controller, every agent, the log so far) and restore() returns to it: the ticks after a
+// restore are bit for bit those after the snapshot.
+class TrialRunner {
+ public:
+  // The scenario and factory are used during construction only.
+  TrialRunner(const Scenario& scenario, const TrialSpec& spec, const AgentFactory& agents,
+              const TrialOptions& options = {});
+  TrialRunner(const TrialRunner&) = delete;
+  TrialRunner& operator=(const TrialRunner&) = delete;
+  ~TrialRunner();
+
+  // One tick. False (and nothing done) once every tick has run or the rig has diverged.
+  bool step();
+  bool done() const;
+  double time() const;  // s, simulated so far
+  const TrialLog& log() const { return log_; }  // samples so far; events come with finish()
+
+  struct Snapshot;
+  // Throws std::logic_error if an agent cannot be copied (Agent::clone).
+  std::shared_ptr<const Snapshot> snapshot() const;
+  void restore(const Snapshot& snapshot);
+
+  // The finished log: task events, agent events and diagnostics. The runner is spent.
+  TrialLog finish();
+
+ private:
+  TrialLog log_;
+  std::unique_ptr<controllers::ClosedLoop> loop_;
+  std::vector<TaskScreen> screens_;
+  std::vector<std::unique_ptr<agents::Agent>> agents_;
+  std::vector<std::string> modes_;
+  std::vector<std::uint64_t> transitions_;
+  std::vector<TrialEvent> agent_events_;
+  double dt_ = 0.001;
+  std::int64_t ticks_ = 0, tick_ = 0;
+  bool keep_samples_ = false, diverged_ = false;
+};
 
 }  // namespace dyadsim::scenarios

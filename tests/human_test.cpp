@@ -6,6 +6,8 @@
 #include "tests/scenario_fixture.h"
 
 #include <algorithm>
+#include <set>
+#include <stdexcept>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -289,6 +291,108 @@ TEST(Human, TheMoreAssertiveSubjectWinsConflictsMoreOften) {
     }
   }
   EXPECT_GE(wins, choices * 3 / 4) << wins << " of " << choices;
+}
+
+
+// --- The decision table (human_machine.h) -------------------------------------------------
+
+TEST(HumanMachine, EveryModeChangeInTrialsIsARowOfTheTableWithItsCause) {
+  // Two HFOP trials of model subjects (every kind of choice, conflicts included): each
+  // logged change of a human's mode is "from->to (cause)" with a row of the table, and
+  // the causes include leading at its start time and following a partner's initiative.
+  const scenarios::Scenario sc = test::short_scenario();
+  std::set<std::string> rows, seen;
+  for (const HumanTransition& t : human_transitions())
+    rows.insert(std::string(to_string(t.from)) + "->" + std::string(to_string(t.to)) + " (" +
+                std::string(to_string(t.cause)) + ")");
+  for (std::uint64_t seed : {1, 2}) {
+    const scenarios::TrialLog log =
+        scenarios::run_trial(sc, scenarios::single_trial(seed, Condition::kHfop), scenarios::make_agents(sc));
+    ASSERT_TRUE(log.ok());
+    for (const scenarios::TrialEvent& e : log.events)
+      if (e.kind == "mode") {
+        EXPECT_TRUE(rows.count(e.detail)) << e.detail;
+        seen.insert(e.detail.substr(e.detail.find('(')));
+      }
+  }
+  EXPECT_TRUE(seen.count("(start time)"));
+  EXPECT_TRUE(seen.count("(choice over)"));
+  const bool followed = seen.count("(partner initiative, own side)") || seen.count("(partner initiative, no information)") ||
+                        seen.count("(partner initiative against own side: gives way)");
+  EXPECT_TRUE(followed) << seen.size() << " causes seen";
+}
+
+TEST(HumanMachine, ATransitionTheTableDoesNotHoldIsABug) {
+  EXPECT_EQ(human_transition(HumanState::kWaiting, Cause::kStartTime), HumanState::kLeading);
+  EXPECT_THROW(human_transition(HumanState::kTrack, Cause::kYieldedUnderForce), std::logic_error);
+  EXPECT_THROW(human_transition(HumanState::kWaiting, Cause::kChoiceOver), std::logic_error);
+  // The drawn table has one edge per row.
+  const std::string dot = human_dot();
+  size_t edges = 0;
+  for (size_t at = dot.find("\" -> \""); at != std::string::npos; at = dot.find("\" -> \"", at + 1)) ++edges;
+  EXPECT_EQ(edges, human_transitions().size());
+}
+
+TEST(HumanMachine, AgainstItsOwnSideTheCauseSaysItGivesWay) {
+  // Told "right", a partner pulling left before its own start: it follows left, and the
+  // log says why (the cause is read before the subject takes the partner's side).
+  HumanTraits tr = starting_at(1.4);
+  Human h(tr, HumanContext{.dt = kDt}, sim::Stream({.seed = 7, .purpose = sim::StreamPurpose::kTest}));
+  ForkScreen screen(Side::kRight);
+  const auto felt = pulls(-1);
+  for (int k = 1; k <= 2000 && h.state() != HumanState::kFollowing; ++k) {
+    screen.set_now(k * kDt);
+    h.act({.time = k * kDt, .handle_force = felt(k * kDt), .screen = &screen});
+  }
+  ASSERT_EQ(h.state(), HumanState::kFollowing);
+  EXPECT_EQ(h.transition_cause(), "partner initiative against own side: gives way");
+}
+
+// --- The motor side (human_motor.h) ----------------------------------------------------
+
+TEST(HumanMotor, TheCommandActsThroughFirstOrderActivation) {
+  // Noise off, hand held at 0, the intent steps to 2 mm: the elastic force rises as
+  // k·d·(1 − exp(−t/τ)) of the exact discretization, tick for tick.
+  HumanTraits tr;
+  tr.noise_floor = tr.noise_fraction = tr.intent_noise = 0.0;
+  tr.feedback_gain = 0.0;
+  HumanMotor m(tr, kDt);
+  sim::Stream rng({.seed = 1, .purpose = sim::StreamPurpose::kTest});
+  const double d = 0.002, a = 1.0 - std::exp(-kDt / tr.activation_tau);
+  for (int k = 1; k <= 200; ++k) {
+    const double f = m.act(d, 0.0, 0.0, rng);
+    ASSERT_NEAR(f, tr.stiffness * d * (1.0 - std::pow(1.0 - a, k)), 1e-12) << "tick " << k;
+  }
+  // After 5 τ it is within 1 % of k·d: 0.5 N, under the force limit.
+  EXPECT_NEAR(m.act(d, 0.0, 0.0, rng), tr.stiffness * d, 0.01 * tr.stiffness * d);
+}
+
+TEST(HumanMotor, NoiseGrowsWithTheForce) {
+  // Signal-dependent noise (Harris & Wolpert 1998): its SD is noise_floor + noise_fraction·|F|.
+  // Measured at rest and at a 1 N hold over 20 000 ticks each: the SD's standard error is
+  // SD/√(2n) = 0.5 %, so 3 % is six of them.
+  HumanTraits tr;
+  tr.intent_noise = 0.0;
+  tr.feedback_gain = 0.0;
+  tr.noise_floor = 0.02;
+  tr.noise_fraction = 0.1;
+  tr.force_limit = 5.0;
+  for (double held : {0.0, 1.0}) {
+    HumanMotor m(tr, kDt);
+    sim::Stream rng({.seed = 2, .purpose = sim::StreamPurpose::kTest});
+    const double aim = held / tr.stiffness;
+    for (int k = 0; k < 1000; ++k) m.act(aim, 0.0, 0.0, rng);  // activation settles
+    double sum = 0, sum2 = 0;
+    const int n = 20000;
+    for (int k = 0; k < n; ++k) {
+      const double f = m.act(aim, 0.0, 0.0, rng) - held;
+      sum += f;
+      sum2 += f * f;
+    }
+    const double sd = std::sqrt(sum2 / n - (sum / n) * (sum / n));
+    EXPECT_NEAR(sd, tr.noise_floor + tr.noise_fraction * held, 0.03 * (tr.noise_floor + tr.noise_fraction * held))
+        << "held " << held << " N";
+  }
 }
 
 }  // namespace

@@ -150,6 +150,52 @@ TEST(MinJerk, ZeroDistanceStaysPut) {
   EXPECT_EQ(m.peak_velocity(), 0.0);
 }
 
+// Joining a movement under way: the reach starts with the hand's velocity, ends at rest on
+// x1, and its jerk is the least of all quintics with those ends, so it is the
+// Flash & Hogan polynomial for (x0, v0, 0) -> (x1, 0, 0).
+TEST(MinJerk, MovingStartKeepsItsVelocityAndEndsAtRest) {
+  const MinJerk m = min_jerk_from(0.004, 0.025, 2.0, 0.4, 0.08);
+  const MinJerk::Sample start = m.at(m.t0);
+  EXPECT_EQ(start.position, m.x0);
+  EXPECT_EQ(start.velocity, m.v0);
+  EXPECT_EQ(start.acceleration, 0.0);
+  const MinJerk::Sample end = m.at(m.t0 + m.duration);
+  EXPECT_EQ(end.position, m.x1);
+  EXPECT_EQ(end.velocity, 0.0);
+  // Just before the end, velocity and acceleration have fallen to near zero continuously.
+  const MinJerk::Sample near_end = m.at(m.t0 + m.duration - 1e-6);
+  EXPECT_NEAR(near_end.position, m.x1, 1e-12);
+  EXPECT_NEAR(near_end.velocity, 0.0, 1e-9);
+  // Not started: at rest where it will start.
+  EXPECT_EQ(m.at(m.t0 - 0.1).velocity, 0.0);
+  EXPECT_EQ(m.at(m.t0 - 0.1).position, m.x0);
+  // The closed form x0 + v0 τ + c3 τ³ + c4 τ⁴ + c5 τ⁵ of the boundary-value problem.
+  const double T = m.duration, d = m.x1 - m.x0, v0 = m.v0;
+  const double c3 = (10 * d - 6 * v0 * T) / std::pow(T, 3), c4 = (-15 * d + 8 * v0 * T) / std::pow(T, 4),
+               c5 = (6 * d - 3 * v0 * T) / std::pow(T, 5);
+  for (int i = 0; i <= kSamples; ++i) {
+    const double tau = T * i / kSamples;
+    const double x = m.x0 + v0 * tau + c3 * std::pow(tau, 3) + c4 * std::pow(tau, 4) + c5 * std::pow(tau, 5);
+    // Rounding of two polynomial forms of values of order 0.03 m: a few ulps.
+    ASSERT_NEAR(m.at(m.t0 + tau).position, x, 1e-15) << "tau " << tau;
+    const double h = 1e-6;
+    if (i > 0 && i < kSamples) {
+      const double numeric = (m.at(m.t0 + tau + h).position - m.at(m.t0 + tau - h).position) / (2 * h);
+      ASSERT_NEAR(m.at(m.t0 + tau).velocity, numeric, 1e-7) << "tau " << tau;
+    }
+  }
+}
+
+TEST(MinJerk, FromRestIsTheClassicReachBitForBit) {
+  const MinJerk rest = min_jerk_from(0.02, 0.12, 0.3, 0.8), moving0 = min_jerk_from(0.02, 0.12, 0.3, 0.8, 0.0);
+  for (int i = 0; i <= kSamples; ++i) {
+    const double t = 0.3 + 0.8 * i / kSamples;
+    const double p = (t - 0.3) / 0.8, shape = p * p * p * (10 - 15 * p + 6 * p * p);
+    ASSERT_NEAR(rest.at(t).position, 0.02 + 0.1 * shape, 1e-15);
+    ASSERT_EQ(rest.at(t).position, moving0.at(t).position);
+  }
+}
+
 // Expects min_jerk_from to throw a message naming "min_jerk.<field>".
 template <typename F>
 void expect_rejected(F&& make, const std::string& field) {
@@ -171,6 +217,7 @@ TEST(MinJerkFrom, RejectsBadInput) {
   expect_rejected([&] { min_jerk_from(kNaN, 0.1, 0.0, 1.0); }, "x0");
   expect_rejected([&] { min_jerk_from(0.0, -kInf, 0.0, 1.0); }, "x1");
   expect_rejected([&] { min_jerk_from(0.0, 0.1, kInf, 1.0); }, "t0");
+  expect_rejected([&] { min_jerk_from(0.0, 0.1, 0.0, 1.0, kNaN); }, "v0");
   const double big = std::numeric_limits<double>::max();
   expect_rejected([&] { min_jerk_from(-big, big, 0.0, 1.0); }, "x1 - x0");
 }

@@ -104,6 +104,7 @@ Scenario odd_scenario() {
   s.robot.force_threshold_N = 0.1 + 0.2;
   s.robot.hold_time_s = 0.19;
   s.robot.force_opposing_only = false;
+  s.robot.initiative_fraction = 0.25;  // must equal analysis.initiative_fraction
   s.analysis = {.window = 1.9, .initiative_fraction = 0.25, .completion_fraction = 0.8,
                 .predictor_time = 0.85, .grid_step = 0.025, .include_training = true};
   return s;
@@ -412,6 +413,17 @@ TEST(Scenario, TrialsTooLongForTheMachineAreRejected) {
   EXPECT_THAT(resolve({"task.choices_per_trial=2000000000"}), HasSubstr("task.choices_per_trial must be an integer in [0, 1000]"));
   EXPECT_THAT(resolve({"rig.object.mass=1e308"}), HasSubstr("--set rig.object.mass=1e308: rig.object.mass = 1e+308: must be in"));
   EXPECT_NO_THROW(resolve_scenario({}, std::vector<std::string>{"task.trial_duration=3600"}));
+}
+
+TEST(Scenario, TheInitiativeThresholdIsOneFactForTheRobotAndTheAnalysis) {
+  // The paper's 30 % defines the partner's initiative for the robot and the first crossing
+  // (1C) for the analysis: changing one alone would have them measure different things.
+  const auto resolve = [](std::vector<std::string> sets) { return error_of([&] { resolve_scenario({}, sets); }); };
+  EXPECT_THAT(resolve({"robot.initiative_fraction=0.4"}),
+              HasSubstr("robot.initiative_fraction = 0.4: must be equal to analysis.initiative_fraction = 0.3"));
+  EXPECT_THAT(resolve({"analysis.initiative_fraction=0.2"}),
+              HasSubstr("robot.initiative_fraction = 0.3: must be equal to analysis.initiative_fraction = 0.2"));
+  EXPECT_NO_THROW(resolve_scenario({}, std::vector<std::string>{"robot.initiative_fraction=0.4", "analysis.initiative_fraction=0.4"}));
 }
 
 TEST(Scenario, EchoedValuesAreCutTo80Characters) {

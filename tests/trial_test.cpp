@@ -6,6 +6,7 @@
 #include "tests/scenario_fixture.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -111,6 +112,44 @@ TEST(Trial, SameSeedGivesByteIdenticalLogsAndAnotherSeedDoesNot) {
   EXPECT_EQ(events_csv(a), events_csv(b));
   EXPECT_EQ(samples_csv(a), samples_csv(b));
   EXPECT_NE(samples_csv(a), samples_csv(c));
+}
+
+// Every logged quantity of two stretches of samples, compared bit for bit.
+void expect_identical(const std::vector<TrialSample>& a, const std::vector<TrialSample>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t k = 0; k < a.size(); ++k) {
+    const TrialSample &x = a[k], &y = b[k];
+    const bool same = x.time == y.time && x.position == y.position && x.velocity == y.velocity &&
+                      x.finger_force == y.finger_force && x.sensed_force == y.sensed_force &&
+                      x.motor_torque == y.motor_torque && x.cursor == y.cursor && x.cursor_velocity == y.cursor_velocity;
+    ASSERT_TRUE(same) << "sample " << k << " at " << x.time << " s";
+  }
+}
+
+TEST(Trial, ASnapshotRestoresTheWholeTrialBitForBit) {
+  // HRP holds every kind of model agent (two synthetic humans, two robots) and the
+  // four-handle rig: run 60 s, snapshot, run 60 s; restore, run the same 60 s again. Both
+  // continuations, and the trial run straight through, are the same to the last bit.
+  const Scenario sc;
+  const TrialSpec spec = single_trial(3, Condition::kHrp);
+  const int half = static_cast<int>(std::lround(0.5 * sc.task.trial_duration / sc.rig.control_dt));
+  TrialRunner runner(sc, spec, make_agents(sc), {.keep_samples = true});
+  for (int k = 0; k < half; ++k) ASSERT_TRUE(runner.step());
+  const auto snap = runner.snapshot();
+  while (runner.step()) {
+  }
+  const std::vector<TrialSample> first(runner.log().samples.begin() + half, runner.log().samples.end());
+  runner.restore(*snap);
+  EXPECT_EQ(runner.log().samples.size(), static_cast<size_t>(half));
+  while (runner.step()) {
+  }
+  const TrialLog restored = runner.finish();
+  ASSERT_TRUE(restored.ok()) << restored.diagnostics.what;
+  ASSERT_GT(first.size(), 50000u);
+  expect_identical(first, {restored.samples.begin() + half, restored.samples.end()});
+  const TrialLog straight = run_trial(sc, spec, make_agents(sc), {.keep_samples = true});
+  expect_identical(straight.samples, restored.samples);
+  EXPECT_EQ(events_csv(straight), events_csv(restored));
 }
 
 TEST(Trial, SamplesAreKeptOnlyWhenAsked) {
