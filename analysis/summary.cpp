@@ -1,6 +1,5 @@
 #include "analysis/summary.h"
 
-#include <charconv>
 #include <cmath>
 #include <map>
 #include <ostream>
@@ -190,42 +189,45 @@ Analysis analyse(std::vector<ChoiceRecord>& records, const scenarios::Scenario& 
   return a;
 }
 
-void write_choices_csv(const std::vector<ChoiceRecord>& records, const Analysis& a, std::ostream& os) {
-  char buf[32];
-  auto num = [&](double v) {
-    if (std::isnan(v)) return os << "NA", void();
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    os.write(buf, r.ptr - buf);
+scenarios::Table choices_table(const std::vector<ChoiceRecord>& records, const Analysis& a) {
+  const std::vector<ChoiceRecord>& c = records;
+  scenarios::Table t;
+  t.rows = c.size();
+  auto integer = [&](const char* name, auto get) {
+    t.add_integer(name, [&c, get](std::size_t r) { return static_cast<std::int64_t>(get(c[r])); });
   };
-  os << "experiment,dyad,trial,session_index,condition,training,unit,choice,decision_type,"
-        "told_0,told_1,role_1,chosen,rms_m,performance,start_time_0_s,start_time_1_s,"
-        "first_crossing_time_s,first_crossing_side,completion_time_s,leader";
-  for (const PredictorFit& f : a.predictors) os << ',' << to_string(f.predictor);
-  os << '\n';
-  for (const ChoiceRecord& r : records) {
-    os << r.replication << ',' << r.dyad << ',' << r.trial << ',' << r.session_index << ','
-       << controllers::to_string(r.condition) << ',' << (r.training ? 1 : 0) << ',' << r.unit << ','
-       << r.choice << ',' << scenarios::to_string(r.decision_type) << ',' << r.told[0] << ',' << r.told[1]
-       << ',' << (r.partners < 2 ? "none" : r.role[1] == controllers::Role::kRobot ? "robot" : "human") << ','
-       << r.chosen << ',';
-    num(r.rms);
-    os << ',';
-    num(r.performance);
-    os << ',';
-    num(r.start_time[0]);
-    os << ',';
-    num(r.start_time[1]);
-    os << ',';
-    num(r.first_crossing_time);
-    os << ',' << r.first_crossing_side << ',';
-    num(r.completion_time);
-    os << ',' << r.leader;
-    for (const PredictorFit& f : a.predictors) {
-      os << ',';
-      num(predictor_value(r, f.predictor, f.t_start, f.t_stop));
-    }
-    os << '\n';
-  }
+  auto real = [&](const char* name, auto get) { t.add_real(name, [&c, get](std::size_t r) { return get(c[r]); }); };
+  integer("experiment", [](const ChoiceRecord& r) { return r.replication; });
+  integer("dyad", [](const ChoiceRecord& r) { return r.dyad; });
+  t.add_text("trial", [&c](std::size_t r) -> std::string_view { return c[r].trial; });
+  integer("session_index", [](const ChoiceRecord& r) { return r.session_index; });
+  t.add_text("condition", [&c](std::size_t r) { return controllers::to_string(c[r].condition); });
+  integer("training", [](const ChoiceRecord& r) { return r.training ? 1 : 0; });
+  integer("unit", [](const ChoiceRecord& r) { return r.unit; });
+  integer("choice", [](const ChoiceRecord& r) { return r.choice; });
+  t.add_text("decision_type", [&c](std::size_t r) { return scenarios::to_string(c[r].decision_type); });
+  integer("told_0", [](const ChoiceRecord& r) { return r.told[0]; });
+  integer("told_1", [](const ChoiceRecord& r) { return r.told[1]; });
+  t.add_text("role_1", [&c](std::size_t r) -> std::string_view {
+    return c[r].partners < 2 ? "none" : c[r].role[1] == controllers::Role::kRobot ? "robot" : "human";
+  });
+  integer("chosen", [](const ChoiceRecord& r) { return r.chosen; });
+  real("rms_m", [](const ChoiceRecord& r) { return r.rms; });
+  real("performance", [](const ChoiceRecord& r) { return r.performance; });
+  real("start_time_0_s", [](const ChoiceRecord& r) { return r.start_time[0]; });
+  real("start_time_1_s", [](const ChoiceRecord& r) { return r.start_time[1]; });
+  real("first_crossing_time_s", [](const ChoiceRecord& r) { return r.first_crossing_time; });
+  integer("first_crossing_side", [](const ChoiceRecord& r) { return r.first_crossing_side; });
+  real("completion_time_s", [](const ChoiceRecord& r) { return r.completion_time; });
+  integer("leader", [](const ChoiceRecord& r) { return r.leader; });
+  for (const PredictorFit& f : a.predictors)
+    t.add_real(std::string(to_string(f.predictor)),
+               [&c, f](std::size_t r) { return predictor_value(c[r], f.predictor, f.t_start, f.t_stop); });
+  return t;
+}
+
+void write_choices_csv(const std::vector<ChoiceRecord>& records, const Analysis& a, std::ostream& os) {
+  scenarios::write_csv(choices_table(records, a), os, "NA");
 }
 
 }  // namespace dyadsim::analysis

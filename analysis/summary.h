@@ -12,6 +12,7 @@
 #include "analysis/choice.h"
 #include "analysis/predictors.h"
 #include "scenarios/scenario.h"
+#include "scenarios/table.h"
 
 namespace dyadsim::analysis {
 
@@ -27,7 +28,9 @@ struct Analysis {
 // scenario.analysis.include_training. Fills each record's performance.
 Analysis analyse(std::vector<ChoiceRecord>& records, const scenarios::Scenario& scenario);
 
-// One row per recorded choice, one column per variable (tidy).
+// choices.csv: one row per recorded choice, one column per variable (tidy); NaN as NA.
+// The table reads `records` and `a`, which must outlive it.
+scenarios::Table choices_table(const std::vector<ChoiceRecord>& records, const Analysis& a);
 void write_choices_csv(const std::vector<ChoiceRecord>& records, const Analysis& a, std::ostream& os);
 
 }  // namespace dyadsim::analysis

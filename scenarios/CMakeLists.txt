@@ -9,6 +9,7 @@ add_library(dyadsim_scenarios
   screen.cpp
   trial.cpp
   trial_io.cpp
+  table.cpp
   agent_factory.cpp
 )
 target_link_libraries(dyadsim_scenarios PUBLIC dyadsim_agents PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

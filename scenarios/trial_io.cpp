@@ -2,53 +2,51 @@
 
 #include <nlohmann/json.hpp>
 
-#include <charconv>
 #include <ostream>
+#include <string>
+#include <utility>
 
 namespace dyadsim::scenarios {
 
-namespace {
-
-void put(std::ostream& os, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  os.write(buf, r.ptr - buf);
+Table events_table(const TrialLog& log) {
+  const std::vector<TrialEvent>& ev = log.events;
+  Table t;
+  t.rows = ev.size();
+  t.add_real("time", [&ev](std::size_t r) { return ev[r].time; });
+  t.add_text("kind", [&ev](std::size_t r) -> std::string_view { return ev[r].kind; });
+  t.add_integer("choice", [&ev](std::size_t r) { return ev[r].choice; });
+  t.add_integer("handle", [&ev](std::size_t r) { return ev[r].handle; });
+  t.add_text("detail", [&ev](std::size_t r) -> std::string_view { return ev[r].detail; });
+  return t;
 }
 
-}  // namespace
-
-void write_events_csv(const TrialLog& log, std::ostream& os) {
-  os << "time,kind,choice,handle,detail\n";
-  for (const TrialEvent& e : log.events) {
-    put(os, e.time);
-    os << ',' << e.kind << ',' << e.choice << ',' << e.handle << ',' << e.detail << '\n';
+Table samples_table(const TrialLog& log) {
+  const std::vector<TrialSample>& s = log.samples;
+  Table t;
+  t.rows = s.size();
+  t.add_real("time", [&s](std::size_t r) { return s[r].time; });
+  t.add_real("path_centre", [&s](std::size_t r) { return s[r].path.centre; });
+  t.add_real("path_left", [&s](std::size_t r) { return s[r].path.left; });
+  t.add_real("path_right", [&s](std::size_t r) { return s[r].path.right; });
+  t.add_text("kind", [&s](std::size_t r) { return to_string(s[r].path.kind); });
+  t.add_integer("choice", [&s](std::size_t r) { return s[r].path.choice; });
+  using Field = std::array<double, sim::kMaxHandles> TrialSample::*;
+  static constexpr std::pair<const char*, Field> kPerHandle[] = {
+      {"position", &TrialSample::position},         {"velocity", &TrialSample::velocity},
+      {"finger_force", &TrialSample::finger_force}, {"sensed_force", &TrialSample::sensed_force},
+      {"motor_torque", &TrialSample::motor_torque}, {"cursor", &TrialSample::cursor}};
+  for (int h = 0; h < log.topology.layout.handles; ++h) {
+    const std::string prefix = "h" + std::to_string(h) + "_";
+    for (const auto& [name, field] : kPerHandle)
+      t.add_real(prefix + name, [&s, h, field](std::size_t r) { return (s[r].*field)[h]; });
+    t.add_text(prefix + "highlight", [&s, h](std::size_t r) { return to_string(s[r].highlight[h]); });
   }
+  return t;
 }
 
-void write_samples_csv(const TrialLog& log, std::ostream& os) {
-  const int n = log.topology.layout.handles;
-  os << "time,path_centre,path_left,path_right,kind,choice";
-  for (int h = 0; h < n; ++h)
-    for (const char* c : {"position", "velocity", "finger_force", "sensed_force", "motor_torque", "cursor", "highlight"})
-      os << ",h" << h << '_' << c;
-  os << '\n';
-  for (const TrialSample& s : log.samples) {
-    put(os, s.time);
-    for (double v : {s.path.centre, s.path.left, s.path.right}) {
-      os << ',';
-      put(os, v);
-    }
-    os << ',' << to_string(s.path.kind) << ',' << s.path.choice;
-    for (int h = 0; h < n; ++h) {
-      for (double v : {s.position[h], s.velocity[h], s.finger_force[h], s.sensed_force[h], s.motor_torque[h], s.cursor[h]}) {
-        os << ',';
-        put(os, v);
-      }
-      os << ',' << to_string(s.highlight[h]);
-    }
-    os << '\n';
-  }
-}
+void write_events_csv(const TrialLog& log, std::ostream& os) { write_csv(events_table(log), os); }
+
+void write_samples_csv(const TrialLog& log, std::ostream& os) { write_csv(samples_table(log), os); }
 
 void write_trial_json(const TrialLog& log, const Scenario& sc, std::ostream& os) {
   nlohmann::ordered_json j;

@@ -4,9 +4,14 @@
 
 #include <iosfwd>
 
+#include "scenarios/table.h"
 #include "scenarios/trial.h"
 
 namespace dyadsim::scenarios {
+
+// The files' columns (the tables read the log, which must outlive them).
+Table events_table(const TrialLog& log);   // time,kind,choice,handle,detail
+Table samples_table(const TrialLog& log);  // time, the path at the cursor, then per handle h<N>_*
 
 void write_events_csv(const TrialLog& log, std::ostream& os);   // time,kind,choice,handle,detail
 void write_samples_csv(const TrialLog& log, std::ostream& os);  // one row per tick
