@@ -77,7 +77,8 @@ HumanPhase human_phase(const scenarios::Scenario& sc, bool scripted, int jobs, b
 
 namespace dyadsim::analysis {
 
-Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, int jobs) {
+Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, int jobs,
+                      const scenarios::PartnerFactory& partner) {
   using controllers::Condition;
   Reproduction r;
   r.scenario = sc;
@@ -98,7 +99,7 @@ Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, in
     r.scenario.validate();
   }
   const auto kind = phase.scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel;
-  const Experiment robot = run_experiment(r.scenario, scenarios::make_agents(r.scenario, kind), jobs, phase.replication,
+  const Experiment robot = run_experiment(r.scenario, scenarios::make_agents(r.scenario, kind, partner), jobs, phase.replication,
                                           {Condition::kHrp, Condition::kRobotAlone});
   r.experiment = phase.experiment;
   r.experiment.records.insert(r.experiment.records.end(), robot.records.begin(), robot.records.end());
@@ -130,8 +131,9 @@ Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, in
   return r;
 }
 
-Reproduction reproduce(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication) {
-  return complete(human_phase(sc, scripted, jobs, fit_robot, replication), sc, jobs);
+Reproduction reproduce(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication,
+                       const scenarios::PartnerFactory& partner) {
+  return complete(human_phase(sc, scripted, jobs, fit_robot, replication), sc, jobs, partner);
 }
 
 }  // namespace dyadsim::analysis

@@ -11,6 +11,7 @@
 #include "analysis/report.h"
 #include "analysis/robot_fit.h"
 #include "analysis/summary.h"
+#include "scenarios/agent_factory.h"
 #include "scenarios/scenario.h"
 #include "scenarios/trial.h"
 
@@ -57,7 +58,10 @@ struct Reproduction {
   Analysis analysis;
   std::vector<FindingCheck> findings;
 };
-Reproduction reproduce(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication = 0);
+// `partner`, when given, holds the robot handles of the HRP and ROBOT_ALONE trials instead
+// of the paper's robot (fit_robot then still fits the paper's robot, which it replaces).
+Reproduction reproduce(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication = 0,
+                       const scenarios::PartnerFactory& partner = {});
 
 // The same in two phases. The human phase (HFOP and ALONE trials) does
 // not depend on any robot.* key, so a sweep over robot keys runs it once per replication
@@ -69,6 +73,7 @@ struct HumanPhase {
   int replication = 0;
 };
 HumanPhase human_phase(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication);
-Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, int jobs);
+Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, int jobs,
+                      const scenarios::PartnerFactory& partner = {});
 
 }  // namespace dyadsim::analysis

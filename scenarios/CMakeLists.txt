@@ -4,6 +4,7 @@ find_package(yaml-cpp REQUIRED)
 add_library(dyadsim_scenarios
   task.cpp
   scenario.cpp
+  scenario_text.cpp
   scenario_validate.cpp
   protocol.cpp
   screen.cpp

@@ -13,8 +13,10 @@ agents::HumanTraits subject_traits(const Scenario& sc, int replication, int dyad
   return agents::draw_traits(sc.humans, rng);
 }
 
-AgentFactory make_agents(const Scenario& sc, AgentKind kind) {
-  if (kind == AgentKind::kScripted) return scripted_agents();
+namespace {
+
+// The synthetic humans and the paper's robot.
+AgentFactory model_agents(const Scenario& sc) {
   return [sc](const TrialSpec& spec, int handle, controllers::Role role) -> std::unique_ptr<agents::Agent> {
     if (role == controllers::Role::kRobot)
       return std::make_unique<agents::Robot>(sc.robot, sim::Stream(spec.key(sim::StreamPurpose::kRobot, static_cast<std::uint32_t>(handle))));
@@ -24,6 +26,17 @@ AgentFactory make_agents(const Scenario& sc, AgentKind kind) {
                                    .x_max = sc.task.x_max};
     return std::make_unique<agents::Human>(subject_traits(sc, spec.replication, spec.dyad, handle), ctx,
                                            sim::Stream(spec.key(sim::StreamPurpose::kAgent, static_cast<std::uint32_t>(handle))));
+  };
+}
+
+}  // namespace
+
+AgentFactory make_agents(const Scenario& sc, AgentKind kind, PartnerFactory partner) {
+  AgentFactory agents = kind == AgentKind::kScripted ? scripted_agents() : model_agents(sc);
+  if (!partner) return agents;
+  return [agents = std::move(agents), partner = std::move(partner)](const TrialSpec& spec, int handle,
+                                                                     controllers::Role role) {
+    return role == controllers::Role::kRobot ? partner(spec, handle) : agents(spec, handle, role);
   };
 }
 

@@ -10,9 +10,14 @@ namespace dyadsim::scenarios {
 
 enum class AgentKind { kModel, kScripted };
 
+// A partner of the user's own (C++, or Python through python/): it holds every robot
+// handle in place of the paper's robot. Called once per trial and robot handle.
+using PartnerFactory = std::function<std::unique_ptr<agents::Agent>(const TrialSpec& spec, int handle)>;
+
 // kModel: synthetic humans from scenario.humans and the robot partner from
-// scenario.robot. kScripted: scripted agents everywhere.
-AgentFactory make_agents(const Scenario& scenario, AgentKind kind = AgentKind::kModel);
+// scenario.robot. kScripted: scripted agents everywhere. A `partner`, when given, holds
+// the robot handles instead, in either kind.
+AgentFactory make_agents(const Scenario& scenario, AgentKind kind = AgentKind::kModel, PartnerFactory partner = {});
 
 // The traits of subject `subject` (0 or 1) of a dyad: the same in every trial.
 agents::HumanTraits subject_traits(const Scenario& scenario, int replication, int dyad, int subject);

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <system_error>
 #include <type_traits>
+#include <variant>
 
 namespace dyadsim::scenarios {
 
@@ -195,21 +196,6 @@ std::string describe(const YAML::Node& n) {
   return (n.Tag() == "?" ? "" : "the string ") + quote(n.Scalar());
 }
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // The known key or group nearest to `path`, if near enough to be a likely typo.
 std::string closest_name(const std::string& path) {
   const Schema& sch = schema();
@@ -371,14 +357,6 @@ std::string key_named_by(std::string_view message) {
 
 }  // namespace
 
-std::string format_number(double v) {
-  if (std::isnan(v)) return ".nan";
-  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
-
 Scenario load_scenario_string(std::string_view yaml, std::string_view source_name, const Scenario& base) {
   const Where doc{std::string(source_name), "", -1};
   std::vector<YAML::Node> docs;
@@ -437,7 +415,12 @@ void apply_override(Scenario& scenario, std::string_view assignment) {
 }
 
 Scenario resolve_scenario(const std::filesystem::path& file, std::span<const std::string> overrides) {
-  Scenario s = file.empty() ? Scenario{} : load_scenario_file(file);
+  return resolve_scenario(file.empty() ? Scenario{} : load_scenario_file(file), file.empty() ? "defaults" : file.string(),
+                          overrides);
+}
+
+Scenario resolve_scenario(const Scenario& base, std::string_view base_name, std::span<const std::string> overrides) {
+  Scenario s = base;
   for (const std::string& a : overrides) apply_override(s, a);
   try {
     s.validate();
@@ -450,10 +433,23 @@ Scenario resolve_scenario(const std::filesystem::path& file, std::span<const std
       if (!key.empty() && override_key(*it) == key) source = "--set " + clip_value(*it);
     if (source.empty())
       for (const std::string& a : overrides) source += (source.empty() ? "--set " : " --set ") + clip_value(a);
-    if (source.empty()) source = file.empty() ? "defaults" : file.string();
+    if (source.empty()) source = base_name;
     throw ScenarioError(source + ": " + e.what());
   }
   return s;
+}
+
+ScenarioValue scenario_value(const Scenario& scenario, std::string_view key, std::string_view source) {
+  std::optional<ScenarioValue> out;
+  visit_fields(scenario, [&](std::string_view name, const auto& field) {
+    using T = std::decay_t<decltype(field)>;
+    if (name != key) return;
+    if constexpr (std::is_same_v<T, DecisionScheme>) out = std::string(to_string(field));
+    else if constexpr (std::is_same_v<T, int>) out = std::int64_t{field};
+    else out = field;
+  });
+  if (!out) fail_unknown({std::string(source), "", -1}, std::string(key));
+  return *out;
 }
 
 std::string to_yaml(const Scenario& scenario) {
@@ -480,13 +476,5 @@ std::string to_yaml(const Scenario& scenario) {
 }
 
 std::vector<std::string> scenario_keys() { return schema().keys; }
-
-std::string clip_value(std::string_view text) {
-  constexpr std::size_t kMax = 80;
-  if (text.size() <= kMax) return std::string(text);
-  std::size_t cut = kMax;
-  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // a whole UTF-8 character
-  return std::string(text.substr(0, cut)) + "... (" + std::to_string(text.size()) + " characters)";
-}
 
 }  // namespace dyadsim::scenarios

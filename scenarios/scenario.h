@@ -19,12 +19,14 @@
 // beside its results; loading that text gives back the same scenario bit for bit.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "agents/population.h"
@@ -112,6 +114,14 @@ void apply_override(Scenario& scenario, std::string_view assignment);
 // or with every --set if none set that key itself (the file alone was valid).
 Scenario resolve_scenario(const std::filesystem::path& file,
                           std::span<const std::string> overrides);
+// The same over a scenario already resolved, `base_name` standing for the file in
+// messages (the Python module's Scenario.set, whose errors so read as the command line's).
+Scenario resolve_scenario(const Scenario& base, std::string_view base_name, std::span<const std::string> overrides);
+
+// One key's value, typed as the schema holds it (a decision scheme as its name). An
+// unknown key is a ScenarioError "<source>: unknown key 'k' (did you mean ...)".
+using ScenarioValue = std::variant<double, std::int64_t, std::uint64_t, bool, std::string, std::array<double, 3>>;
+ScenarioValue scenario_value(const Scenario& scenario, std::string_view key, std::string_view source);
 
 // The fully resolved scenario as YAML: a first comment line saying so, then every field as
 // nested maps in scenario_keys() order, numbers in the shortest form that reads back to

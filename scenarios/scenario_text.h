@@ -1,11 +1,16 @@
-// Numbers as scenario text, shared by the scenario's loader and its validation.
+// Text helpers shared by the scenario's loader and its validation.
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <string_view>
 
 namespace dyadsim::scenarios {
 
 // Shortest decimal form that reads back to the same double; YAML's .inf, -.inf, .nan.
 std::string format_number(double v);
+
+// Levenshtein distance, for "did you mean" suggestions.
+std::size_t edit_distance(std::string_view a, std::string_view b);
 
 }  // namespace dyadsim::scenarios

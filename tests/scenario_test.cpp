@@ -22,6 +22,7 @@ namespace dyadsim::scenarios {
 namespace {
 
 using testing::HasSubstr;
+using testing::ThrowsMessage;
 
 // Constants, in one place.
 constexpr std::size_t kKeyCount = 49 + 2 * agents::kTraitCount + 12;    // fields of a Scenario, counted by hand from the headers
@@ -287,6 +288,28 @@ TEST(Scenario, LayersApplyInOrder) {
   EXPECT_EQ(r.task.choices_per_trial, 1);
   EXPECT_EQ(r.seed, 5u);
   EXPECT_EQ(r.task.trial_duration, load_scenario_file(smoke).task.trial_duration);
+}
+
+TEST(Scenario, ValuesReadByKeyAndOverridesResolvedOverAScenario) {
+  Scenario base;
+  base.task.x_max = 0.03;
+  EXPECT_EQ(std::get<double>(scenario_value(base, "task.x_max", "get")), 0.03);
+  EXPECT_EQ(std::get<std::int64_t>(scenario_value(base, "protocol.dyads", "get")), 7);
+  EXPECT_EQ(std::get<std::uint64_t>(scenario_value(base, "seed", "get")), 1u);
+  EXPECT_EQ(std::get<bool>(scenario_value(base, "robot.force_opposing_only", "get")), true);
+  EXPECT_EQ(std::get<std::string>(scenario_value(base, "task.decision_scheme", "get")), "balanced");
+  EXPECT_THAT([&] { scenario_value(base, "robot.force_treshold_N", "get"); },
+              ThrowsMessage<ScenarioError>(HasSubstr("get: unknown key 'robot.force_treshold_N' (did you mean 'robot.force_threshold_N'?)")));
+  const std::vector<std::string> sets = {"protocol.dyads=3"};
+  const Scenario r = resolve_scenario(base, "mine", sets);
+  EXPECT_EQ(r.protocol.dyads, 3);
+  EXPECT_EQ(r.task.x_max, 0.03);
+  const std::vector<std::string> bad = {"robot.hold_time_s=-1"};
+  EXPECT_THAT([&] { resolve_scenario(base, "mine", bad); },
+              ThrowsMessage<ScenarioError>(HasSubstr("--set robot.hold_time_s=-1: robot.hold_time_s")));
+  Scenario invalid = base;
+  invalid.task.x_max = -1;
+  EXPECT_THAT([&] { resolve_scenario(invalid, "mine", {}); }, ThrowsMessage<ScenarioError>(HasSubstr("mine: task.x_max")));
 }
 
 TEST(Scenario, OverridesValidateOnlyAtTheEnd) {

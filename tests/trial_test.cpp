@@ -162,3 +162,43 @@ TEST(Trial, EveryShippedScenarioLoadsAndRunsBrieflyInEveryCondition) {
 
 }  // namespace
 }  // namespace dyadsim::scenarios
+
+namespace dyadsim::scenarios {
+namespace {
+
+// A partner of one's own (scenarios::PartnerFactory): a constant finger force.
+class ConstantPartner : public agents::Agent {
+ public:
+  explicit ConstantPartner(double f) : f_(f) {}
+  double act(const agents::Observation&) override { return f_; }
+
+ private:
+  double f_;
+};
+
+TEST(Trial, APartnerFactoryHoldsEveryRobotHandleAndNoOther) {
+  const Scenario sc = test::short_scenario();
+  std::vector<int> made;
+  const PartnerFactory partner = [&](const TrialSpec&, int handle) {
+    made.push_back(handle);
+    return std::make_unique<ConstantPartner>(0.25 * handle);
+  };
+  const TrialLog log = run_trial(sc, single_trial(2, Condition::kHrp), make_agents(sc, AgentKind::kModel, partner),
+                                 {.keep_samples = true, .max_duration = 1.0});
+  EXPECT_THAT(made, ::testing::ElementsAre(2, 3));
+  ASSERT_FALSE(log.samples.empty());
+  for (const TrialSample& s : log.samples) {
+    EXPECT_EQ(s.finger_force[2], 0.5);
+    EXPECT_EQ(s.finger_force[3], 0.75);
+  }
+  // The humans are the model's: the same as without the partner until the robots differ.
+  const TrialLog model = run_trial(sc, single_trial(2, Condition::kHrp), make_agents(sc), {.keep_samples = true, .max_duration = 1.0});
+  EXPECT_EQ(log.samples[0].finger_force[0], model.samples[0].finger_force[0]);
+  EXPECT_NE(log.samples.back().finger_force[2], model.samples.back().finger_force[2]);
+  made.clear();
+  run_trial(sc, single_trial(2, Condition::kHfop), make_agents(sc, AgentKind::kModel, partner), {.max_duration = 0.1});
+  EXPECT_TRUE(made.empty());
+}
+
+}  // namespace
+}  // namespace dyadsim::scenarios
