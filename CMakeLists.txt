@@ -1,6 +1,6 @@
 # dyadsim: a physics-simulation testbed for haptic co-manipulation (Roche & Saint-Bauzel).
 # One library target per folder; links point one way:
-#   sim <- controllers <- agents <- scenarios <- analysis ; render reads logs ; apps on top.
+#   sim <- controllers <- agents <- scenarios <- analysis ; render reads logs ; apps and python on top.
 cmake_minimum_required(VERSION 3.22)
 project(dyadsim VERSION 0.1.0 LANGUAGES CXX)
 
@@ -29,6 +29,28 @@ target_include_directories(random123 SYSTEM INTERFACE ${RANDOM123_INCLUDE_DIR})
 option(DYADSIM_TESTS "Build the GoogleTest suite" ON)
 option(DYADSIM_BENCH "Build the Google Benchmark programs" ON)
 option(DYADSIM_MPI "Build the MPI path of dyadsim batch (OpenMPI, libopenmpi-dev)" ON)
+option(DYADSIM_PYTHON "Build the Python module (pybind11-dev, python3-dev) when pybind11 is found" ON)
+
+# The Python module (python/, docs/python.md) is built for, and tested with, one interpreter:
+# Debian's /usr/bin/python3 when present (what CI has), not whichever python3 comes first on
+# PATH (e.g. a pyenv one without numpy). -DPython_EXECUTABLE=... chooses another.
+set(DYADSIM_WITH_PYTHON OFF)
+if(DYADSIM_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the dyadsim module is built for and tested with")
+  endif()
+  find_package(Python 3.8 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    find_package(pybind11 2.6 CONFIG)
+  endif()
+  if(Python_FOUND AND pybind11_FOUND)
+    set(DYADSIM_WITH_PYTHON ON)
+    # The static libraries are linked into a shared module.
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "dyadsim: Python development files or pybind11 not found; the Python module is not built")
+  endif()
+endif()
 
 add_subdirectory(sim)
 add_subdirectory(controllers)
@@ -37,6 +59,9 @@ add_subdirectory(scenarios)
 add_subdirectory(analysis)
 add_subdirectory(render)
 add_subdirectory(apps)
+if(DYADSIM_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(DYADSIM_TESTS)
   enable_testing()

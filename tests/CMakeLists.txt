@@ -53,3 +53,18 @@ foreach(mode IN ITEMS trial reproduce render batch resume merge lock disk)
                    ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/faults-${mode})
   set_tests_properties(cli.faults.${mode} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+
+# The Python module (tests/python/, pytest): against the command line's own files.
+if(DYADSIM_WITH_PYTHON)
+  foreach(file IN ITEMS scenario trial reproduce partner)
+    add_test(NAME python.${file}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${file}.py)
+    set_tests_properties(python.${file} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;DYADSIM_CLI=$<TARGET_FILE:dyadsim>;DYADSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+  # The example runs (on the smoke scenario, to be short).
+  add_test(NAME python.example
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/examples/partner_demo.py
+                   --scenario ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/python-demo)
+  set_tests_properties(python.example PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -1,0 +1,70 @@
+// The dyadsim module: scenarios, trials and reproduce from Python (docs/python.md).
+#include <pybind11/numpy.h>
+
+#include "analysis/experiment.h"
+#include "python/bindings.h"
+#include "scenarios/scenario.h"
+
+namespace dyadsim::python {
+
+py::dict table_arrays(const scenarios::Table& table) {
+  using scenarios::Column;
+  const py::module_ np = py::module_::import("numpy");
+  const auto n = static_cast<py::ssize_t>(table.rows);
+  py::dict out;
+  for (const Column& c : table.columns) {
+    const py::str name(c.name);
+    if (c.type == Column::Type::kReal) {
+      py::array_t<double> a(n);
+      auto v = a.mutable_unchecked<1>();
+      for (py::ssize_t r = 0; r < n; ++r) v(r) = c.real(static_cast<std::size_t>(r));
+      out[name] = a;
+    } else if (c.type == Column::Type::kInteger) {
+      py::array_t<std::int64_t> a(n);
+      auto v = a.mutable_unchecked<1>();
+      for (py::ssize_t r = 0; r < n; ++r) v(r) = c.integer(static_cast<std::size_t>(r));
+      out[name] = a;
+    } else {
+      py::list text(n);
+      for (py::ssize_t r = 0; r < n; ++r) {
+        const std::string_view s = c.text(static_cast<std::size_t>(r));
+        text[static_cast<size_t>(r)] = py::str(s.data(), s.size());
+      }
+      out[name] = np.attr("array")(text, py::arg("dtype") = "str");
+    }
+  }
+  return out;
+}
+
+py::list table_rows(const scenarios::Table& table) {
+  using scenarios::Column;
+  py::list rows;
+  for (std::size_t r = 0; r < table.rows; ++r) {
+    py::dict row;
+    for (const Column& c : table.columns) {
+      if (c.type == Column::Type::kReal) row[py::str(c.name)] = c.real(r);
+      else if (c.type == Column::Type::kInteger) row[py::str(c.name)] = c.integer(r);
+      else row[py::str(c.name)] = py::str(std::string(c.text(r)));
+    }
+    rows.append(row);
+  }
+  return rows;
+}
+
+py::object json_value(const nlohmann::ordered_json& j) {
+  return py::module_::import("json").attr("loads")(j.dump());
+}
+
+}  // namespace dyadsim::python
+
+PYBIND11_MODULE(dyadsim, m) {
+  namespace py = pybind11;
+  m.doc() = "dyadsim: scenarios, trials and the paper's protocol from Python, with numpy arrays (docs/python.md).";
+  // A bad key or value: a ValueError whose message is the command line's.
+  py::register_exception<dyadsim::scenarios::ScenarioError>(m, "ScenarioError", PyExc_ValueError);
+  // Trials diverged so that the run could not go on (the command line's exit code 3).
+  py::register_exception<dyadsim::analysis::DivergedError>(m, "DivergedError", PyExc_RuntimeError);
+  dyadsim::python::bind_scenario(m);
+  dyadsim::python::bind_partner(m);
+  dyadsim::python::bind_runs(m);
+}

@@ -1,0 +1,77 @@
+"""reproduce: summary.json and choices.csv as the command line writes them; jobs=2 on two
+threads with the GIL released."""
+import json
+import os
+import threading
+import time
+
+import pytest
+
+from conftest import SMOKE, cli, read_csv, same_real
+
+
+@pytest.fixture(scope="module")
+def smoke_reproduction(dyadsim):
+    return dyadsim.reproduce(dyadsim.Scenario.load(str(SMOKE)), jobs=2)
+
+
+def test_reproduce_is_the_command_lines(smoke_reproduction, tmp_path):
+    out = tmp_path / "r"
+    cli("reproduce", "--scenario", SMOKE, "-j", 1, "--out", out)  # against jobs=2: jobs change nothing
+    r = smoke_reproduction
+    assert r.summary == json.loads((out / "summary.json").read_text())
+    assert r.report == (out / "report.md").read_text()
+    assert r.scenario.to_yaml() == (out / "scenario.resolved.yaml").read_text()
+    csv = read_csv(out / "choices.csv")
+    assert list(r.choices) == list(csv)
+    for name, column in r.choices.items():
+        if column.dtype.kind == "f":
+            assert same_real(column, csv[name], na="NA"), name
+        else:
+            assert [str(v) for v in column] == csv[name], name
+    assert len(r.choices["trial"]) == r.summary["choices_analysed"] + sum(
+        1 for t in r.choices["training"] if t)  # every recorded choice that was simulated
+
+
+def test_jobs_out_of_range(dyadsim):
+    with pytest.raises(ValueError, match="jobs: expected an integer in \\[1, 1024\\], got 0"):
+        dyadsim.reproduce(dyadsim.Scenario.load(str(SMOKE)), jobs=0)
+
+
+def thread_cpu():
+    """{thread id: CPU seconds} of this process's threads."""
+    tick = os.sysconf("SC_CLK_TCK")
+    out = {}
+    for tid in os.listdir("/proc/self/task"):
+        try:
+            fields = open(f"/proc/self/task/{tid}/stat").read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        out[tid] = (int(fields[11]) + int(fields[12])) / tick  # utime + stime
+    return out
+
+
+def test_jobs_2_runs_on_two_threads_with_the_gil_released(dyadsim):
+    """While reproduce(jobs=2) runs, a Python thread samples each thread's CPU time: two
+    threads work (the caller's and one more), and sampling itself needs the GIL."""
+    samples = []
+    done = threading.Event()
+
+    def sample():
+        while not done.is_set():
+            samples.append(thread_cpu())
+            time.sleep(0.02)
+
+    before = thread_cpu()
+    t = threading.Thread(target=sample)
+    t.start()
+    dyadsim.reproduce(dyadsim.Scenario.load(str(SMOKE)), jobs=2, fit_robot=False)  # the fit runs on one thread
+    done.set()
+    t.join()
+    assert len(samples) >= 5, len(samples)  # it sampled during the run: the GIL was free
+    seen = {}
+    for s in samples:
+        for tid, cpu in s.items():
+            seen[tid] = max(seen.get(tid, 0.0), cpu - before.get(tid, 0.0))
+    busy = sorted(seen.values(), reverse=True)
+    assert len(busy) >= 2 and busy[1] > 0.2 * busy[0], busy  # the worker did a fair share

@@ -1,0 +1,76 @@
+"""run_trial: the same numbers, bit for bit, as dyadsim trial --samples writes."""
+import json
+import threading
+import time
+
+import numpy as np
+import pytest
+
+from conftest import SMOKE, cli, read_csv, same_real
+
+
+@pytest.mark.parametrize("condition", ["HRP", "ALONE"])
+def test_trial_is_the_command_lines(dyadsim, tmp_path, condition):
+    cli("trial", "--condition", condition, "--scenario", SMOKE, "--seed", 3, "--samples", "--out", tmp_path / "t")
+    r = dyadsim.run_trial(dyadsim.Scenario.load(str(SMOKE)), condition, seed=3)
+    assert r.ok
+    csv = read_csv(tmp_path / "t" / "samples.csv")
+    assert list(r.samples) == list(csv)  # the same columns, in the same order
+    for name, column in r.samples.items():
+        if column.dtype.kind == "f":
+            assert same_real(column, csv[name]), name
+        else:
+            assert [str(v) for v in column] == csv[name], name
+    assert r.samples["time"].dtype == np.float64 and r.samples["choice"].dtype == np.int64
+    events = read_csv(tmp_path / "t" / "events.csv", last_has_commas=True)
+    assert [list(e) for e in r.events[:1]] == [list(events)]
+    for name in events:
+        got = [e[name] for e in r.events]
+        if name == "time":
+            assert same_real(got, events[name])
+        else:
+            assert [str(v) for v in got] == events[name], name
+    trial_json = json.loads((tmp_path / "t" / "trial.json").read_text())
+    assert r.json == trial_json and r.diagnostics == trial_json["diagnostics"]
+    assert r.roles == (["human", "human", "robot", "robot"] if condition == "HRP" else ["human", "human"])
+
+
+def test_seed_and_condition(dyadsim):
+    sc = dyadsim.Scenario.load(str(SMOKE))
+    sc.update({"task.trial_duration": 6, "task.choices_per_trial": 1})
+    a = dyadsim.run_trial(sc, condition="HFOP", seed=5)
+    sc.set("seed", 5)
+    b = dyadsim.run_trial(sc, "HFOP")
+    assert np.array_equal(a.samples["h0_position"], b.samples["h0_position"])
+    assert dyadsim.run_trial(sc, "HFOP", samples=False).samples is None
+    with pytest.raises(ValueError, match="condition: expected one of .* got 'HFOPP'"):
+        dyadsim.run_trial(sc, "HFOPP")
+    with pytest.raises(ValueError, match="seed: expected an integer"):
+        dyadsim.run_trial(sc, "HFOP", seed=-1)
+
+
+def test_the_gil_is_released_during_a_trial(dyadsim):
+    """A Python thread counts while the trial's C++ runs. Were the GIL held, it could
+    count only at the few switches (every 5 ms) around the call."""
+    sc = dyadsim.Scenario.load(str(SMOKE))
+    count = [0]
+    done = threading.Event()
+
+    def counter():
+        while not done.is_set():
+            count[0] += 1
+
+    t = threading.Thread(target=counter)
+    t.start()
+    before = count[0]
+    time.sleep(0.2)
+    rate = (count[0] - before) / 0.2  # counts per second with the GIL free
+    before = count[0]
+    start = time.perf_counter()
+    dyadsim.run_trial(sc, "HRP", seed=1)
+    wall = time.perf_counter() - start
+    during = count[0] - before
+    done.set()
+    t.join()
+    assert wall > 0.2, wall  # long enough to tell the two apart
+    assert during > 0.1 * rate, (during, rate, wall)  # at least 100 ms of counting
