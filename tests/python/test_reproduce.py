@@ -65,7 +65,9 @@ def test_jobs_2_runs_on_two_threads_with_the_gil_released(dyadsim):
     before = thread_cpu()
     t = threading.Thread(target=sample)
     t.start()
-    dyadsim.reproduce(dyadsim.Scenario.load(str(SMOKE)), jobs=2, fit_robot=False)  # the fit runs on one thread
+    sc = dyadsim.Scenario.load(str(SMOKE))
+    sc.update({"protocol.dyads": 2, "protocol.robot_alone_trials": 2})  # 4 trials a phase
+    dyadsim.reproduce(sc, jobs=2, fit_robot=False)  # (the fit runs on one thread)
     done.set()
     t.join()
     assert len(samples) >= 5, len(samples)  # it sampled during the run: the GIL was free
@@ -74,4 +76,5 @@ def test_jobs_2_runs_on_two_threads_with_the_gil_released(dyadsim):
         for tid, cpu in s.items():
             seen[tid] = max(seen.get(tid, 0.0), cpu - before.get(tid, 0.0))
     busy = sorted(seen.values(), reverse=True)
+    print("CPU seconds of the busiest threads:", busy[:3])
     assert len(busy) >= 2 and busy[1] > 0.2 * busy[0], busy  # the worker did a fair share

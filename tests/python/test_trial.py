@@ -52,7 +52,7 @@ def test_seed_and_condition(dyadsim):
 def test_the_gil_is_released_during_a_trial(dyadsim):
     """A Python thread counts while the trial's C++ runs. Were the GIL held, it could
     count only at the few switches (every 5 ms) around the call."""
-    sc = dyadsim.Scenario.load(str(SMOKE))
+    sc = dyadsim.Scenario.default()  # a 120 s trial: about a second, long beside 5 ms
     count = [0]
     done = threading.Event()
 
@@ -67,7 +67,7 @@ def test_the_gil_is_released_during_a_trial(dyadsim):
     rate = (count[0] - before) / 0.2  # counts per second with the GIL free
     before = count[0]
     start = time.perf_counter()
-    dyadsim.run_trial(sc, "HRP", seed=1)
+    dyadsim.run_trial(sc, "HRP", seed=1, samples=False)
     wall = time.perf_counter() - start
     during = count[0] - before
     done.set()
