@@ -4,11 +4,13 @@ find_package(yaml-cpp REQUIRED)
 add_library(dyadsim_scenarios
   task.cpp
   scenario.cpp
+  scenario_text.cpp
   scenario_validate.cpp
   protocol.cpp
   screen.cpp
   trial.cpp
   trial_io.cpp
+  table.cpp
   agent_factory.cpp
 )
 target_link_libraries(dyadsim_scenarios PUBLIC dyadsim_agents PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
