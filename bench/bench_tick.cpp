@@ -1,6 +1,7 @@
 // Cost of one 1 ms control tick per condition (physics + sensors + controller), against
-// the reference in the same run: a bare dWorldStep of the very same bodies and joints.
-// Report the ratio tick / bare (target ≤ 1.3) and the real-time factor.
+// the reference in the same run: a bare dWorldStep of the very same bodies and rows (the
+// lean rig of sim/ode_world.h: two rows per handle, none per object).
+// Report the ratio tick / bare (target ≤ 1.2) and the real-time factor.
 //
 //   build/bench/dyadsim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
@@ -23,10 +24,10 @@ void BM_BareWorldStep(benchmark::State& state) {
   const controllers::Topology t = controllers::topology(condition_of(state));
   const sim::RigParams p;
   sim::OdeWorld world;
-  for (int i = 0; i < t.layout.handles; ++i) sim::add_handle(world.id(), p.handle, 1.0 * i, p.physics_dt());
-  for (int o = 0; o < t.layout.objects; ++o) sim::add_object(world.id(), p.object, 1.0 + o);
+  sim::add_rig_bodies(world.id(), p, t.layout.handles, t.layout.objects);
   for (auto _ : state)
     for (int s = 0; s < p.substeps; ++s) dWorldStep(world.id(), p.physics_dt());
+  state.counters["rows"] = t.layout.handles * sim::handle_rows(p.handle) + t.layout.objects * sim::kObjectRows;
   state.SetLabel(std::string(controllers::to_string(t.condition)));
 }
 

@@ -13,13 +13,29 @@ struct ThreadData {
 };
 
 // Sets a body's mass to `mass` with the same moment `inertia` about every axis through
-// its centre of mass. Only rotation about z survives the hinges; the other entries are
-// kept of the same order so the constraint solve stays well conditioned.
+// its centre of mass. Isotropic, so the world-frame inertia does not depend on the pose
+// and the gyroscopic torque ω × Iω is zero: ODE is told not to compute it (measured: that
+// computation was 15 % of a lean dWorldStep).
 void set_mass(dBodyID body, double mass, double inertia) {
   dMass m;
   dMassSetZero(&m);
   dMassSetParameters(&m, mass, 0, 0, 0, inertia, inertia, inertia, 0, 0, 0);
   dBodySetMass(body, &m);
+  dBodySetGyroscopicMode(body, 0);
+}
+
+// One angular-motor row about world z between body a and body b (b = null: the world),
+// driving their relative rate to 0 with at most fmax (dInfinity: unbounded).
+dJointID add_z_motor(dWorldID world, dBodyID a, dBodyID b, double fmax, double cfm) {
+  const dJointID j = dJointCreateAMotor(world, nullptr);
+  dJointAttach(j, a, b);
+  dJointSetAMotorMode(j, dAMotorUser);
+  dJointSetAMotorNumAxes(j, 1);
+  dJointSetAMotorAxis(j, 0, 0, 0, 0, 1);  // rel 0: a fixed world axis, so no pose is read
+  dJointSetAMotorParam(j, dParamVel, 0.0);
+  dJointSetAMotorParam(j, dParamFMax, fmax);
+  dJointSetAMotorParam(j, dParamCFM, cfm);
+  return j;
 }
 
 }  // namespace
@@ -47,62 +63,63 @@ OdeWorld::~OdeWorld() {
   dWorldDestroy(world_);
 }
 
-HandleBodies add_handle(dWorldID world, const HandleParams& p, double pivot_x, double physics_dt) {
-  HandleBodies h;
-  const double rotor_x = pivot_x + p.sector_radius + p.capstan_radius;
-  h.pivot_x = pivot_x;
-  h.rotor_x = rotor_x;
+int handle_rows(const HandleParams& p) { return 1 + (p.coulomb_friction > 0 ? 1 : 0); }
 
-  // Masses only load the hinges; they are the order of the real parts.
+namespace {
+
+HandleBodies add_handle(dWorldID world, const HandleParams& p, double x, double physics_dt) {
+  HandleBodies h;
+  h.ratio = p.ratio();
+  // Translational masses are the order of the real parts; no force or row moves them.
   h.sector = dBodyCreate(world);
-  dBodySetPosition(h.sector, pivot_x, 0, 0);
+  dBodySetPosition(h.sector, x, 0, 0);
   set_mass(h.sector, 0.03, p.sector_inertia);
   h.rotor = dBodyCreate(world);
-  dBodySetPosition(h.rotor, rotor_x, 0, 0);
-  set_mass(h.rotor, 0.02, p.rotor_inertia);
+  dBodySetPosition(h.rotor, x + 0.5, 0, 0);
+  set_mass(h.rotor, 0.02, p.rotor_inertia * h.ratio * h.ratio);
 
-  h.sector_hinge = dJointCreateHinge(world, nullptr);
-  dJointAttach(h.sector_hinge, h.sector, nullptr);
-  dJointSetHingeAnchor(h.sector_hinge, pivot_x, 0, 0);
-  dJointSetHingeAxis(h.sector_hinge, 0, 0, 1);
-
-  h.rotor_hinge = dJointCreateHinge(world, nullptr);
-  dJointAttach(h.rotor_hinge, h.rotor, nullptr);
-  dJointSetHingeAnchor(h.rotor_hinge, rotor_x, 0, 0);
-  dJointSetHingeAxis(h.rotor_hinge, 0, 0, 1);
-  // Coulomb friction: a motor row driving the relative speed to zero with at most
-  // coulomb_friction N·m. Implicit, so it sticks and slips without chatter.
-  dJointSetHingeParam(h.rotor_hinge, dParamVel, 0.0);
-  dJointSetHingeParam(h.rotor_hinge, dParamFMax, p.coulomb_friction);
-
-  // The capstan cable. ParallelAxes: the wheels turn opposite ways. As built (libode
-  // 0.16.2) the ratio is radius1 / radius2, the header says the reverse. The joint needs
-  // two bodies and copies the world's ERP/CFM when created, so both are set here.
-  h.cable = dJointCreateTransmission(world, nullptr);
-  dJointAttach(h.cable, h.rotor, h.sector);
-  dJointSetTransmissionMode(h.cable, dTransmissionParallelAxes);
-  dJointSetTransmissionRatio(h.cable, p.capstan_radius / p.sector_radius);
-  dJointSetTransmissionAnchor1(h.cable, rotor_x, 0, 0);
-  dJointSetTransmissionAnchor2(h.cable, pivot_x, 0, 0);
-  dJointSetTransmissionAxis(h.cable, 0, 0, 1);
-  // Spring-damper through the constraint, with the position (ERP) part supplied by the
-  // rig from its own unwrapped angles: ERP = 0, CFM = 1/(h k + c). See rig.cpp.
-  dJointSetTransmissionParam(h.cable, dParamERP, 0.0);
-  dJointSetTransmissionParam(h.cable, dParamCFM,
-                             1.0 / (physics_dt * p.cable_stiffness + p.cable_damping));
+  // The capstan cable: a spring-damper along the cable, through the row's softness, with
+  // the position part supplied by the rig from its own angles (see rig.cpp). The row is
+  // in sector-axis units, ω_s − ω_rotor = δ̇ / r_s, with a torque λ = r_s f: a cable
+  // force f = −(h k + c) δ̇ needs CFM = 1 / ((h k + c) r_s²).
+  const double rs = p.sector_radius;
+  h.cable = add_z_motor(world, h.sector, h.rotor, dInfinity,
+                        1.0 / ((physics_dt * p.cable_stiffness + p.cable_damping) * rs * rs));
+  // Coulomb friction on the motor shaft, reflected: at most ratio × coulomb_friction about
+  // the sector axis. Implicit, so it sticks and slips without chatter. ODE adds no row
+  // for a motor with fmax = 0. Its softness is the world's CFM, as a hinge's motor row
+  // had, reflected (÷ ratio²).
+  h.friction = add_z_motor(world, h.rotor, nullptr, h.ratio * p.coulomb_friction,
+                           dWorldGetCFM(world) / (h.ratio * h.ratio));
   return h;
 }
 
 ObjectBody add_object(dWorldID world, const ObjectParams& p, double y) {
   ObjectBody o;
   o.body = dBodyCreate(world);
+  o.line_y = y;
   dBodySetPosition(o.body, 0, y, 0);
-  const double r = 0.01;  // m; only the mass matters, the slider locks rotation
+  const double r = 0.01;  // m; only the mass matters, nothing turns the object
   set_mass(o.body, p.mass, 0.4 * p.mass * r * r);
-  o.slider = dJointCreateSlider(world, nullptr);
-  dJointAttach(o.slider, o.body, nullptr);
-  dJointSetSliderAxis(o.slider, 1, 0, 0);
   return o;
+}
+
+void join_island(dWorldID world, dBodyID a, dBodyID b) {
+  dJointAttach(dJointCreateNull(world, nullptr), a, b);
+}
+
+}  // namespace
+
+WorldBodies add_rig_bodies(dWorldID world, const RigParams& p, int handles, int objects) {
+  WorldBodies w;
+  for (int i = 0; i < handles; ++i) w.handles.push_back(add_handle(world, p.handle, 1.0 * i, p.physics_dt()));
+  for (int o = 0; o < objects; ++o) w.objects.push_back(add_object(world, p.object, 1.0 + o));
+  // One island: every other body tied to the first handle's sector.
+  const dBodyID hub = w.handles.empty() ? nullptr : w.handles[0].sector;
+  for (int i = 1; i < handles; ++i) join_island(world, hub, w.handles[i].sector);
+  if (hub != nullptr)
+    for (const ObjectBody& o : w.objects) join_island(world, hub, o.body);
+  return w;
 }
 
 }  // namespace dyadsim::sim

@@ -64,10 +64,9 @@ struct HandleParams {
   double effective_mass() const;
 };
 
-// The shared virtual object: a 1-DOF point mass, simulated as an ODE body on a slider.
+// The shared virtual object: a 1-DOF point mass, simulated as a free ODE body pushed along x.
 struct ObjectParams {
-  // Range: 0.1 g to 100 kg (no 2.7 N handle moves more). ODE solves the object in one
-  // system with the 20-30 g hinge bodies; 1e308 kg makes it abort.
+  // Range: 0.1 g to 100 kg (no 2.7 N handle moves more).
   double mass = 0.040;    // kg, [1e-4, 100]. Paper: "40 grams", the weight of a surgical tool.
   // An explicit force −c v: decays monotonically over a tick only while c dt / mass <= 1.
   double damping = 0.0;   // N·s/m, [0, mass / control_dt]. Paper: none.

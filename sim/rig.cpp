@@ -5,6 +5,8 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "sim/kinematics.h"
 #include "sim/ode_world.h"
@@ -12,54 +14,44 @@
 // Two design decisions, both forced by what ODE 0.16.2 does (measured here):
 //
 // 1. The rig owns the generalized coordinates. After every physics step it integrates
-//    each hinged body's angle from ODE's new angular velocity (θ += h ω, the same
-//    semi-implicit Euler ODE uses) and writes back a canonical pose: pivot position,
-//    rotation exactly about z, velocity exactly about z. Reasons: dBodySetQuaternion
+//    each body's angle from ODE's new angular velocity (θ += h ω, the same semi-implicit
+//    Euler ODE uses). ODE's own rotation update is never read: dBodySetQuaternion
 //    renormalizes, and renormalizing an already normalized quaternion changes its last
 //    bits in ≈ 20 % of cases, so a snapshot of raw body state could not be restored bit
 //    for bit; ODE's linearized quaternion update also under-rotates fast bodies (the
 //    motor turns ≈ 15× faster than the handle), which would creep into the cable
-//    stretch. With canonical poses, angles never wrap (no dJointGetHingeAngle), hinge
-//    drift is zero, and (θ, ω) per body is the whole state.
+//    stretch. So angles never wrap, nothing drifts, and (θ, ω) per body is the whole state.
+//    Since the rig owns the angles, no hinge rows are needed (ode_world.h): the bodies
+//    turn freely under two angular-motor rows about world z. The rig puts every handle
+//    body back to the identity orientation after each step, so the world-frame inertia
+//    is exactly diagonal and a restored snapshot steps exactly as the original did.
 //
 // 2. How the cable acts. ODE's implicit spring makes a constraint row soft with
 //      ERP = h k / (h k + c),  CFM = 1 / (h k + c),
 //    i.e. cable force f = −k δ_{n+1} − c δ̇_{n+1} with δ_{n+1} = δ_n + h δ̇_{n+1}. The ERP
-//    part needs δ_n, which the transmission joint computes from a phase it accumulates
-//    internally and that no API can read back or restore. We keep ERP = 0 and apply
-//    −k δ_n ourselves as torques on rotor and sector, with δ = r_p θ_m + r_s θ_s from our
-//    own angles. The joint's row J has J v = −δ̇, so the solve gives
-//    f = −k δ_n − (h k + c) δ̇_{n+1}: the same discrete dynamics as ODE's ERP/CFM spring,
-//    stable at any stiffness, with all of its state in RigState.
+//    part needs δ_n, which ODE would have to accumulate from the rows' rates. We keep
+//    ERP = 0 and apply −k δ_n ourselves as torques on rotor and sector, with
+//    δ = r_p θ_m + r_s θ_s from our own angles. The cable row has J v = δ̇ / r_s, so the
+//    solve gives f = −k δ_n − (h k + c) δ̇_{n+1}: the same discrete dynamics as ODE's
+//    ERP/CFM spring, stable at any stiffness, with all of its state in RigState.
 
 namespace dyadsim::sim {
 
 namespace {
 
-// Writes the canonical pose of a body hinged about z at (x, y, 0).
-void set_hinged_pose(dBodyID b, double x, double y, double angle, double rate) {
-  dBodySetPosition(b, x, y, 0);
-  const dQuaternion q = {std::cos(0.5 * angle), 0, 0, std::sin(0.5 * angle)};
-  dBodySetQuaternion(b, q);
-  dBodySetLinearVel(b, 0, 0, 0);
-  dBodySetAngularVel(b, 0, 0, rate);
-}
-
-// Writes the canonical pose of an object sliding along x on the line y.
-void set_sliding_pose(dBodyID b, double y, double x, double v) {
-  dBodySetPosition(b, x, y, 0);
-  const dQuaternion identity = {1, 0, 0, 0};
+// Puts a handle body back to the identity orientation, turning at `rate` about z.
+void reset_turning_body(dBodyID b, double rate) {
+  static const dQuaternion identity = {1, 0, 0, 0};
   dBodySetQuaternion(b, identity);
-  dBodySetLinearVel(b, v, 0, 0);
-  dBodySetAngularVel(b, 0, 0, 0);
+  dBodySetAngularVel(b, 0, 0, rate);
 }
 
 }  // namespace
 
 struct Rig::Impl {
   OdeWorld world;
-  std::array<HandleBodies, kMaxHandles> bodies{};
-  std::array<ObjectBody, kMaxObjects> objects{};
+  std::vector<HandleBodies> bodies;
+  std::vector<ObjectBody> objects;
   RigState s;  // generalized coordinates, sensors, diagnostics: the whole state
   std::array<Stream, kMaxHandles> noise;
   double force_alpha = 0.0;  // force-sensor low-pass coefficient per control tick
@@ -72,18 +64,18 @@ struct Rig::Impl {
     return Stream(key);
   }
 
-  static double object_line(int o) { return 1.0 + o; }  // y of object o's slider
-
-  // Writes every body's canonical pose from the generalized coordinates.
-  void write_poses(const Layout& layout) {
-    for (int i = 0; i < layout.handles; ++i) {
-      const HandleBodies& b = bodies[i];
-      const RigState::Handle& h = s.handles[i];
-      set_hinged_pose(b.rotor, b.rotor_x, 0, h.motor_angle, h.motor_velocity);
-      set_hinged_pose(b.sector, b.pivot_x, 0, h.sector_angle, h.sector_velocity);
+  // Writes every body's ODE velocity from the generalized coordinates. Positions never
+  // change (no force or row moves a handle body; an object's is its own coordinate).
+  void write_bodies(const Layout& layout) {
+    for (int i = 0; i < layout.handles; ++i) write_handle(i);
+    for (int o = 0; o < layout.objects; ++o) {
+      dBodySetPosition(objects[o].body, s.objects[o].position, objects[o].line_y, 0);
+      dBodySetLinearVel(objects[o].body, s.objects[o].velocity, 0, 0);
     }
-    for (int o = 0; o < layout.objects; ++o)
-      set_sliding_pose(objects[o].body, object_line(o), s.objects[o].position, s.objects[o].velocity);
+  }
+  void write_handle(int i) {
+    reset_turning_body(bodies[i].sector, s.handles[i].sector_velocity);
+    reset_turning_body(bodies[i].rotor, -s.handles[i].motor_velocity / bodies[i].ratio);
   }
 };
 
@@ -97,12 +89,10 @@ Rig::Rig(const RigParams& params, Layout layout, StreamKey noise_key)
     throw std::invalid_argument("rig layout: objects = " + std::to_string(layout.objects) +
                                 ": must be in [0, " + std::to_string(kMaxObjects) + "]");
   impl_ = std::make_unique<Impl>(noise_key);
-  // Handles 1 m apart along x, objects on parallel lines: no two parts ever touch (and
-  // there is no collision detection anyway).
-  for (int i = 0; i < layout_.handles; ++i)
-    impl_->bodies[i] = add_handle(impl_->world.id(), params_.handle, 1.0 * i, params_.physics_dt());
-  for (int o = 0; o < layout_.objects; ++o)
-    impl_->objects[o] = add_object(impl_->world.id(), params_.object, Impl::object_line(o));
+  // Bodies apart from each other (there is no collision detection anyway), in one island.
+  WorldBodies w = add_rig_bodies(impl_->world.id(), params_, layout_.handles, layout_.objects);
+  impl_->bodies = std::move(w.handles);
+  impl_->objects = std::move(w.objects);
   impl_->force_alpha =
       1.0 - std::exp(-2.0 * std::numbers::pi * params_.handle.force_bandwidth_hz * params_.control_dt);
 }
@@ -143,9 +133,12 @@ bool Rig::step(const RigInput& in) {
       const HandleBodies& b = m.bodies[i];
       const RigState::Handle& hs = st.handles[i];
       const double cable = -p.cable_stiffness * (rp * hs.motor_angle + rs * hs.sector_angle);  // N
-      dBodyAddTorque(b.rotor, 0, 0, hs.applied_torque + cable * rp - p.viscous_friction * hs.motor_velocity);
+      // The rotor is reflected to the sector's axis (ode_world.h): a motor-shaft torque τ
+      // acts there as −ratio·τ.
+      const double motor = hs.applied_torque + cable * rp - p.viscous_friction * hs.motor_velocity;
+      dBodyAddTorque(b.rotor, 0, 0, -b.ratio * motor);
       // The finger pushes tangentially at the handle tip, R_h from the pivot: a torque
-      // R_h F about the pivot (the hinge takes the force itself).
+      // R_h F about the pivot (the pivot takes the force itself).
       dBodyAddTorque(b.sector, 0, 0, cable * rs + p.handle_radius * hs.finger_force);
     }
     for (int o = 0; o < layout_.objects; ++o)
@@ -153,10 +146,10 @@ bool Rig::step(const RigInput& in) {
 
     dWorldStep(m.world.id(), h);
 
-    // Read the new velocities, integrate the angles, check, write canonical poses.
+    // Read the new velocities, integrate the angles, check, reset the handle bodies.
     for (int i = 0; i < layout_.handles; ++i) {
       RigState::Handle& hs = st.handles[i];
-      hs.motor_velocity = dBodyGetAngularVel(m.bodies[i].rotor)[2];
+      hs.motor_velocity = -m.bodies[i].ratio * dBodyGetAngularVel(m.bodies[i].rotor)[2];
       hs.sector_velocity = dBodyGetAngularVel(m.bodies[i].sector)[2];
       hs.motor_angle += h * hs.motor_velocity;
       hs.sector_angle += h * hs.sector_velocity;
@@ -168,6 +161,7 @@ bool Rig::step(const RigInput& in) {
         os << "handle " << i << ": tip speed " << tip_speed << " m/s > rig.divergence_speed";
         return fail(os.str());
       }
+      m.write_handle(i);
     }
     for (int o = 0; o < layout_.objects; ++o) {
       RigState::Object& os = st.objects[o];
@@ -181,7 +175,6 @@ bool Rig::step(const RigInput& in) {
         return fail(msg.str());
       }
     }
-    m.write_poses(layout_);
   }
   ++st.tick;
 
@@ -247,7 +240,7 @@ RigState Rig::state() const {
 void Rig::set_state(const RigState& s) {
   impl_->s = s;
   for (int i = 0; i < layout_.handles; ++i) impl_->noise[i].set_position(s.noise[i]);
-  impl_->write_poses(layout_);
+  impl_->write_bodies(layout_);
 }
 
 void Rig::place_handle(int i, double x, double v) {
@@ -258,12 +251,12 @@ void Rig::place_handle(int i, double x, double v) {
   hs.motor_angle = -p.ratio() * hs.sector_angle;
   hs.motor_velocity = -p.ratio() * hs.sector_velocity;
   hs.sensors.encoder_counts = static_cast<std::int64_t>(std::floor(hs.motor_angle / encoder_step_angle(p)));
-  impl_->write_poses(layout_);
+  impl_->write_bodies(layout_);
 }
 
 void Rig::place_object(int o, double x, double v) {
   impl_->s.objects.at(o) = {x, v};
-  impl_->write_poses(layout_);
+  impl_->write_bodies(layout_);
 }
 
 }  // namespace dyadsim::sim

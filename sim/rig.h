@@ -6,7 +6,7 @@
 //   rotor (J_r) ──cable (k, c)── sector + handle (J_s) ◄── finger force at the tip
 //   motor torque on the rotor, saturated at the stall torque; Coulomb + viscous friction
 //   on the motor shaft; quadrature encoder on the motor shaft; force sensor at the tip.
-// Objects: point masses on sliders, pushed by the controller's virtual forces.
+// Objects: point masses on a line, pushed by the controller's virtual forces.
 #pragma once
 
 #include <array>
@@ -73,8 +73,9 @@ struct Diagnostics {
 };
 
 // Everything a snapshot needs to replay the rig bit for bit. The rig owns its generalized
-// coordinates (one angle per hinged body, one position per object) and writes canonical
-// ODE body poses from them every physics step, so these few numbers are the whole state.
+// coordinates (one angle per turning body, one position per object) and writes the ODE
+// bodies' velocities and orientation from them every physics step, so these few numbers
+// are the whole state.
 struct RigState {
   struct Handle {
     double motor_angle = 0.0;      // rad, continuous (no wrapping)
