@@ -48,7 +48,14 @@ void BM_Tick(benchmark::State& state) {
 
 }  // namespace
 
-// Interleaved per condition so each pair is measured close in time (the VM's speed drifts).
-BENCHMARK(BM_BareWorldStep)->DenseRange(0, 3);
-BENCHMARK(BM_Tick)->DenseRange(0, 3);
-
+// Interleaved per condition so each pair is measured close in time (the VM's speed drifts):
+// benchmarks run in the order they are registered.
+namespace {
+const bool kRegistered = [] {
+  for (int c = 0; c < static_cast<int>(dyadsim::controllers::kAllConditions.size()); ++c) {
+    benchmark::RegisterBenchmark("BM_BareWorldStep", BM_BareWorldStep)->Arg(c);
+    benchmark::RegisterBenchmark("BM_Tick", BM_Tick)->Arg(c);
+  }
+  return true;
+}();
+}  // namespace

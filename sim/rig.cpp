@@ -22,9 +22,12 @@
 //    motor turns ≈ 15× faster than the handle), which would creep into the cable
 //    stretch. So angles never wrap, nothing drifts, and (θ, ω) per body is the whole state.
 //    Since the rig owns the angles, no hinge rows are needed (ode_world.h): the bodies
-//    turn freely under two angular-motor rows about world z. The rig puts every handle
-//    body back to the identity orientation after each step, so the world-frame inertia
-//    is exactly diagonal and a restored snapshot steps exactly as the original did.
+//    turn freely under two angular-motor rows about world z. ODE's orientation does not
+//    even enter the dynamics: with z-only torques, rows about world z, isotropic inertia
+//    and no gyroscopic term, a quaternion (q0, 0, 0, q3) keeps its x and y parts exactly
+//    0, so the rotation's z row and column are exactly (0, 0, 1) and the world inverse
+//    inertia's z entry is exactly 1/J at any angle. A restored snapshot therefore steps
+//    bit for bit as the original did, whatever ODE's orientation.
 //
 // 2. How the cable acts. ODE's implicit spring makes a constraint row soft with
 //      ERP = h k / (h k + c),  CFM = 1 / (h k + c),
@@ -39,12 +42,8 @@ namespace dyadsim::sim {
 
 namespace {
 
-// Puts a handle body back to the identity orientation, turning at `rate` about z.
-void reset_turning_body(dBodyID b, double rate) {
-  static const dQuaternion identity = {1, 0, 0, 0};
-  dBodySetQuaternion(b, identity);
-  dBodySetAngularVel(b, 0, 0, rate);
-}
+// Sets a handle body turning at `rate` about z.
+void set_rate(dBodyID b, double rate) { dBodySetAngularVel(b, 0, 0, rate); }
 
 }  // namespace
 
@@ -74,8 +73,8 @@ struct Rig::Impl {
     }
   }
   void write_handle(int i) {
-    reset_turning_body(bodies[i].sector, s.handles[i].sector_velocity);
-    reset_turning_body(bodies[i].rotor, -s.handles[i].motor_velocity / bodies[i].ratio);
+    set_rate(bodies[i].sector, s.handles[i].sector_velocity);
+    set_rate(bodies[i].rotor, -s.handles[i].motor_velocity / bodies[i].ratio);
   }
 };
 
@@ -146,7 +145,7 @@ bool Rig::step(const RigInput& in) {
 
     dWorldStep(m.world.id(), h);
 
-    // Read the new velocities, integrate the angles, check, reset the handle bodies.
+    // Read the new velocities, integrate the angles, check, write the rates back.
     for (int i = 0; i < layout_.handles; ++i) {
       RigState::Handle& hs = st.handles[i];
       hs.motor_velocity = -m.bodies[i].ratio * dBodyGetAngularVel(m.bodies[i].rotor)[2];

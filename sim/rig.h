@@ -74,8 +74,8 @@ struct Diagnostics {
 
 // Everything a snapshot needs to replay the rig bit for bit. The rig owns its generalized
 // coordinates (one angle per turning body, one position per object) and writes the ODE
-// bodies' velocities and orientation from them every physics step, so these few numbers
-// are the whole state.
+// bodies' rates from them every physics step; ODE's orientation does not enter the
+// dynamics (rig.cpp). So these few numbers are the whole state.
 struct RigState {
   struct Handle {
     double motor_angle = 0.0;      // rad, continuous (no wrapping)
