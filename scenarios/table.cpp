@@ -18,6 +18,25 @@ void Table::add_text(std::string name, std::function<std::string_view(std::size_
   columns.push_back({.name = std::move(name), .type = Column::Type::kText, .text = std::move(f)});
 }
 
+namespace {
+
+// RFC 4180: a cell holding a comma, a quote or a line break is quoted, its quotes doubled
+// (events.csv's detail reads "track->waiting (choice ahead, informed)").
+void write_text(std::ostream& os, std::string_view v) {
+  if (v.find_first_of(",\"\r\n") == std::string_view::npos) {
+    os << v;
+    return;
+  }
+  os << '"';
+  for (char ch : v) {
+    if (ch == '"') os << '"';
+    os << ch;
+  }
+  os << '"';
+}
+
+}  // namespace
+
 void write_csv(const Table& table, std::ostream& os, std::string_view nan_text) {
   for (std::size_t c = 0; c < table.columns.size(); ++c) os << (c ? "," : "") << table.columns[c].name;
   os << '\n';
@@ -38,7 +57,7 @@ void write_csv(const Table& table, std::ostream& os, std::string_view nan_text) 
           break;
         }
         case Column::Type::kInteger: os << col.integer(r); break;
-        case Column::Type::kText: os << col.text(r); break;
+        case Column::Type::kText: write_text(os, col.text(r)); break;
       }
     }
     os << '\n';

@@ -33,7 +33,9 @@ struct Table {
 };
 
 // The header, then one line per row. Reals in the shortest form that reads back to the
-// same double; a NaN as `nan_text` when given, else as that form writes it ("nan").
+// same double; a NaN as `nan_text` when given, else as that form writes it ("nan"). Text
+// quoted as RFC 4180 has it when it holds a comma, a quote or a line break, so any CSV
+// reader (Python's csv, pandas, R) reads the file as it is.
 void write_csv(const Table& table, std::ostream& os, std::string_view nan_text = {});
 
 }  // namespace dyadsim::scenarios

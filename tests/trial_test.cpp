@@ -152,6 +152,46 @@ TEST(Trial, ASnapshotRestoresTheWholeTrialBitForBit) {
   EXPECT_EQ(events_csv(straight), events_csv(restored));
 }
 
+// The fields of one CSV line as RFC 4180 reads them (quoted fields, doubled quotes).
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char ch = line[i];
+    if (quoted && ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      out.back() += '"';
+      ++i;
+    } else if (ch == '"') {
+      quoted = !quoted;
+    } else if (ch == ',' && !quoted) {
+      out.emplace_back();
+    } else {
+      out.back() += ch;
+    }
+  }
+  return out;
+}
+
+TEST(Trial, EventsCsvIsValidCsvWhateverTheDetailHolds) {
+  // Mode changes carry causes with commas ("choice ahead, informed"): quoted, every line
+  // has the header's five fields, and the detail reads back whole.
+  const Scenario sc = short_scenario();
+  const TrialLog log = run_trial(sc, single_trial(1, Condition::kHfop), make_agents(sc));
+  std::istringstream in(events_csv(log));
+  std::string line;
+  std::getline(in, line);
+  ASSERT_EQ(csv_fields(line).size(), 5u) << line;
+  size_t row = 0, with_comma = 0;
+  for (; std::getline(in, line); ++row) {
+    const std::vector<std::string> f = csv_fields(line);
+    ASSERT_EQ(f.size(), 5u) << line;
+    EXPECT_EQ(f[4], log.events[row].detail);
+    with_comma += log.events[row].detail.find(',') != std::string::npos;
+  }
+  EXPECT_EQ(row, log.events.size());
+  EXPECT_GT(with_comma, 0u);
+}
+
 TEST(Trial, SamplesAreKeptOnlyWhenAsked) {
   const TrialLog log = run_trial(short_scenario(), single_trial(1, Condition::kHfop), scripted_agents());
   EXPECT_TRUE(log.samples.empty());

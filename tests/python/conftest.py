@@ -24,16 +24,11 @@ def cli(*args, check=True):
     return r
 
 
-def read_csv(path, last_has_commas=False):
-    """{column: [cell text]} of a CSV file, in column order. events.csv writes its last
-    column (detail) as it is, commas included: split only before it."""
+def read_csv(path):
+    """{column: [cell text]} of a CSV file, in column order (Python's csv module: the
+    files are RFC 4180, text with commas quoted)."""
     with open(path, newline="") as f:
-        if last_has_commas:
-            lines = f.read().splitlines()
-            n = lines[0].count(",")
-            rows = [line.split(",", n) for line in lines]
-        else:
-            rows = list(csv.reader(f))
+        rows = list(csv.reader(f))
     header, body = rows[0], rows[1:]
     return {name: [row[i] for row in body] for i, name in enumerate(header)}
 

@@ -22,7 +22,7 @@ def test_trial_is_the_command_lines(dyadsim, tmp_path, condition):
         else:
             assert [str(v) for v in column] == csv[name], name
     assert r.samples["time"].dtype == np.float64 and r.samples["choice"].dtype == np.int64
-    events = read_csv(tmp_path / "t" / "events.csv", last_has_commas=True)
+    events = read_csv(tmp_path / "t" / "events.csv")
     assert [list(e) for e in r.events[:1]] == [list(events)]
     for name in events:
         got = [e[name] for e in r.events]
