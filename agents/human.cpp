@@ -39,7 +39,7 @@ void Human::move_to(Side side, double t, const Observation& obs, double duration
 
 // The CHOICE starts: the straight part before the fork. The subject reads its highlight,
 // draws its start time, and waits (or, told it is alone, takes its branch).
-void Human::begin_choice(double t, double seen_cursor, const Screen& screen) {
+void Human::begin_choice(double seen_cursor, const Screen& screen) {
   const ChoiceGeometry choice = screen.choice_geometry();
   cursor_at_start_ = seen_cursor;
   const double draw = std::max(0.05, rng_.normal(traits_.start_mean, traits_.start_sd));
@@ -56,7 +56,6 @@ void Human::begin_choice(double t, double seen_cursor, const Screen& screen) {
   }
   if (side_ == Side::kNone) start_time_ += traits_.uninformed_wait;
   go(side_ != Side::kNone ? Cause::kChoiceAheadInformed : Cause::kChoiceAheadUninformed);
-  (void)t;
 }
 
 // Waiting: the first to move decides.
@@ -174,7 +173,7 @@ double Human::act(const Observation& obs) {
         const std::optional<double> f = next_fork(screen, t);
         fork_ = f && *f > t ? *f : 0.0;
       }
-      if (fork_ > t && t >= fork_ - screen.choice_geometry().straight) begin_choice(t, seen.cursor, screen);
+      if (fork_ > t && t >= fork_ - screen.choice_geometry().straight) begin_choice(seen.cursor, screen);
       break;
     }
     case HumanState::kWaiting: decide_initiative(t, obs); break;

@@ -96,7 +96,7 @@ class Human : public Agent {
 
  private:
   void go(Cause cause);
-  void begin_choice(double t, double seen_cursor, const Screen& screen);
+  void begin_choice(double seen_cursor, const Screen& screen);
   void decide_initiative(double t, const Observation& obs);
   void negotiate(double t, const HumanPerception::Percept& seen, const Observation& obs);
   void move_to(Side side, double t, const Observation& obs, double duration);
