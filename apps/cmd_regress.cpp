@@ -1,5 +1,6 @@
 // dyadsim regress: a fixed, seeded batch compared with a committed baseline, figure by
-// figure (analysis/regress.h). Exit code 0: the same; 1: changed; 2: could not run.
+// figure (analysis/regress.h). Exit code 0: the same; 1: changed (a figure, or the resolved
+// scenario unless --allow-scenario-change); 2: could not run.
 #include <fstream>
 #include <iostream>
 #include <numeric>
@@ -21,6 +22,7 @@ void add_regress_command(CLI::App& app) {
     std::optional<int> replications;
     int jobs = default_jobs();
     bool update = false, tolerance = false, scripted = false, no_fit = false, keep_going = false;
+    bool allow_scenario_change = false;
     double alpha = 0.01;
   };
   auto o = std::make_shared<Options>();
@@ -30,6 +32,8 @@ void add_regress_command(CLI::App& app) {
       "baseline: exactly (default; identical seeds give identical figures), or with --tolerance,\n"
       "where a figure changed only if its distribution over the replications moved beyond the\n"
       "seed-to-seed spread (Welch, Benjamini-Hochberg over the figures). --update writes the baseline.\n"
+      "A resolved scenario other than the baseline's is a change too (its keys are listed) unless\n"
+      "--allow-scenario-change is given.\n"
       "Exit code 0: the same, 1: changed (the diff is printed), 2: could not run, 3: trials diverged.");
   o->scenario.add_to(*cmd);
   cmd->add_option("--baseline", o->baseline, "Baseline file (JSON)")->required();
@@ -40,6 +44,8 @@ void add_regress_command(CLI::App& app) {
   add_jobs_option(*cmd, o->jobs);
   cmd->add_flag("--scripted", o->scripted, "Scripted agents on every handle");
   cmd->add_flag("--no-robot-fit", o->no_fit, "Keep the scenario's robot start times");
+  cmd->add_flag("--allow-scenario-change", o->allow_scenario_change,
+                "Compare the figures even if the resolved scenario differs from the baseline's (default: exit code 1)");
   cmd->add_flag("--keep-going", o->keep_going,
                 "Compare even if trials diverged (default: exit code 3; --update never writes such a baseline)");
   cmd->callback([o] {
@@ -57,6 +63,23 @@ void add_regress_command(CLI::App& app) {
       if (!o->tolerance && spec.replications != n)
         throw std::invalid_argument("--replications " + std::to_string(spec.replications) + ": the baseline has " +
                                     std::to_string(n) + "; an exact comparison needs the same replications");
+    }
+
+    // A run of another scenario is a change in itself: its figures are not the baseline's
+    // to compare, and an edit of the scenario must not pass the gate unseen.
+    const std::string yaml = scenarios::to_yaml(sc);
+    if (!o->update) {
+      const auto keys = analysis::differing_keys(baseline.value("scenario", ""), yaml);
+      if (!keys.empty()) {
+        std::cout << (o->allow_scenario_change ? "note: " : "") << "the scenario differs from the baseline's in "
+                  << keys.size() << " key(s):\n";
+        for (const std::string& k : keys) std::cout << "  " << k << '\n';
+        if (!o->allow_scenario_change) {
+          std::cout << "dyadsim regress: changed (the scenario); --allow-scenario-change compares the figures "
+                       "anyway, --update makes this the baseline\n";
+          throw CLI::RuntimeError(1);
+        }
+      }
     }
 
     std::vector<int> rs(spec.replications);
@@ -77,7 +100,6 @@ void add_regress_command(CLI::App& app) {
     std::vector<nlohmann::ordered_json> summaries;
     for (const std::string& t : texts) summaries.push_back(parse_replication(t).summary);
     const analysis::FigureTable now = analysis::figure_table(summaries);
-    const std::string yaml = scenarios::to_yaml(sc);
     if (o->update) {
       const auto b = analysis::make_baseline(yaml, batch_manifest(spec), now);
       write_file_atomic(o->baseline, [&](std::ostream& os) { analysis::write_baseline(b, os); });
@@ -88,11 +110,6 @@ void add_regress_command(CLI::App& app) {
     if (baseline.value("batch", nlohmann::ordered_json::object()) != batch_manifest(spec) && !o->tolerance)
       std::cout << "note: the baseline was run with " << baseline["batch"].dump() << ", this run with "
                 << batch_manifest(spec).dump() << "\n";
-    const auto keys = analysis::differing_keys(baseline.value("scenario", ""), yaml);
-    if (!keys.empty()) {
-      std::cout << "note: the scenario differs from the baseline's in " << keys.size() << " key(s):\n";
-      for (const std::string& k : keys) std::cout << "  " << k << '\n';
-    }
     const analysis::FigureTable old = analysis::baseline_figures(baseline);
     const analysis::Comparison c =
         o->tolerance ? analysis::compare_tolerance(old, now, o->alpha) : analysis::compare_exact(old, now);

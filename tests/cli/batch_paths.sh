@@ -39,8 +39,10 @@ resume)
   test ! -e "$work/killed/aggregate.json"  # it was killed before the end
   run batch --scenario "$scenario" -n $n --jobs 1 --out "$work/killed"
   same "$work/killed"
-  # A batch folder refuses another scenario's replications.
-  if run batch --scenario "$scenario" --seed 99 -n $n --out "$work/killed"; then echo "mixed two scenarios"; exit 1; fi ;;
+  # A batch folder refuses another scenario's replications, or another batch kind's.
+  if run batch --scenario "$scenario" --seed 99 -n $n --out "$work/killed"; then echo "mixed two scenarios"; exit 1; fi
+  if run batch --scenario "$scenario" --scripted -n $n --out "$work/killed"; then echo "mixed scripted and model agents"; exit 1; fi
+  if run batch --scenario "$scenario" --no-robot-fit -n $n --out "$work/killed"; then echo "mixed fitted and unfitted robots"; exit 1; fi ;;
 sweep)
   for j in 1 2; do
     run sweep --scenario "$scenario" --grid robot.force_threshold_N=0.5,0.9 --grid humans.start_mean.mean=0.6,0.7 -n 3 --jobs $j --out "$work/jobs$j"
@@ -49,10 +51,16 @@ sweep)
 regress)
   run regress --scenario "$scenario" -n 3 --baseline "$work/baseline.json" --update
   run regress --scenario "$scenario" --baseline "$work/baseline.json"                     # same: 0
-  rc=0; run regress --scenario "$scenario" --baseline "$work/baseline.json" --set robot.force_threshold_N=1.5 || rc=$?
+  rc=0; run regress --scenario "$scenario" --baseline "$work/baseline.json" --set robot.force_threshold_N=1.5 --allow-scenario-change || rc=$?
   test $rc = 1                                                                           # changed: 1
+  # Another scenario is a change even where no figure moves (the divergence limit is far
+  # above any speed here), with its keys listed; --allow-scenario-change compares figures.
+  rc=0; out=$("$dyadsim" regress --scenario "$scenario" --baseline "$work/baseline.json" --set rig.divergence_speed=45 2>> "$work/stderr.log") || rc=$?
+  test $rc = 1
+  echo "$out" | grep -q "^  rig.divergence_speed"
+  run regress --scenario "$scenario" --baseline "$work/baseline.json" --set rig.divergence_speed=45 --allow-scenario-change
   rc=0; run regress --scenario "$scenario" --baseline "$work/missing.json" || rc=$?
   test $rc = 2                                                                           # could not run: 2
-  echo "regress: exit codes 0 / 1 / 2" ;;
+  echo "regress: exit codes 0 / 1 / 2, a scenario change is a change" ;;
 *) echo "unknown mode $mode"; exit 2 ;;
 esac
