@@ -11,12 +11,16 @@ add_executable(dyadsim_tests
   coupling_test.cpp
   probe_test.cpp
   task_test.cpp
+  screen_test.cpp
   scenario_test.cpp
   protocol_test.cpp
   trial_test.cpp
   stats_test.cpp
   analysis_test.cpp
+  summary_test.cpp
+  report_test.cpp
   human_test.cpp
+  population_test.cpp
   partner_estimate_test.cpp
   robot_test.cpp
   render_test.cpp

@@ -81,11 +81,24 @@ TEST(ScoreChoice, InOppoTheLeaderIsThePartnerWhoseSideWasTaken) {
   EXPECT_EQ(q.leader, 1);
 }
 
+TEST(ScoreChoice, AStartAtTheSameTickLeavesTheLeadToPartnerZero) {
+  // Both told right, both start together: partner 0 (the human in HRP) leads.
+  ChoiceRecord r = ramp_record({0.8, 0.8}, {1, 1}, {1, 1});
+  score_choice(r, kXTh, kXComplete);
+  ASSERT_EQ(r.start_time[0], r.start_time[1]);
+  EXPECT_EQ(r.leader, 0);
+}
+
 TEST(ScoreChoice, RmsIsTheDistanceToTheTargetPath) {
   ChoiceRecord r = ramp_record({0.8, 0.8}, {1, 1}, {1, 1});
   for (double& x : r.window.cursor) x = 0.004;  // 4 mm off a target at 0
   score_choice(r, kXTh, kXComplete);
   EXPECT_NEAR(r.rms, 0.004, 1e-15);
+  // 3 and 4 mm off in turn: the root mean square, √12.5 mm, not the mean 3.5 mm.
+  ChoiceRecord q = r;
+  for (size_t k = 0; k < q.window.size(); ++k) q.window.cursor[k] = k % 2 ? 0.004 : 0.003;
+  score_choice(q, kXTh, kXComplete);
+  EXPECT_NEAR(q.rms, std::sqrt(12.5) * 1e-3, 1e-15);
   std::vector<ChoiceRecord> v(2, r);
   v[1].rms = 0.008;
   std::vector<ChoiceRecord*> p = {&v[0], &v[1]};
@@ -213,10 +226,44 @@ TEST(Extract, ScriptedAgentsAloneChooseTheirOwnHighlight) {
     EXPECT_EQ(r.first_crossing_side, expected);
     EXPECT_EQ(r.partners, 1);
     EXPECT_EQ(r.leader, -1);
-    // The scripted finger aims 0.1 s ahead: it starts to move before the fork, at 1 s.
-    EXPECT_GT(r.first_crossing_time, 0.9);
-    EXPECT_LT(r.first_crossing_time, 1.5);
+    // The scripted finger aims 0.1 s ahead: it starts to move at 0.9 s (the fork is at
+    // 1 s), and the branch it aims at is at X_MAX a fork transition (0.2 s) later.
+    EXPECT_GT(r.first_crossing_time, 1.0 - 0.1);
+    EXPECT_LT(r.first_crossing_time, 1.0 - 0.1 + sc.task.fork_transition);
     EXPECT_LT(r.rms, 0.005);
+  }
+}
+
+// The criteria recomputed here from the log's own samples, by the definitions in
+// analysis/choice.h: the window is the samples after the CHOICE start, analysis.window
+// long; the crossing is the first sample with |handle| > initiative_fraction · X_MAX; the
+// RMS is to the centre before the fork and the chosen branch after it. Times agree to
+// the rounding of t0 + k dt (1e-9 s, a millionth of a tick).
+TEST(Extract, CriteriaOfScriptedAgentsAreTheirSamplesByDefinition) {
+  const scenarios::Scenario sc = smoke();
+  const auto log = scenarios::run_trial(sc, scenarios::single_trial(2, Condition::kAlone), scenarios::scripted_agents(),
+                                        {.keep_samples = true});
+  const auto records = extract_choices(log, sc);
+  ASSERT_EQ(records.size(), 6u);
+  const double x_th = sc.analysis.initiative_fraction * sc.task.x_max;
+  const auto n = static_cast<size_t>(std::llround(sc.analysis.window / sc.rig.control_dt));
+  for (const ChoiceRecord& r : records) {
+    const scenarios::Choice& c = log.task->choices().at(r.choice);
+    const int h = log.topology.groups[r.unit].handles[0];
+    size_t first = 0;
+    while (log.samples[first].time <= c.start + 1e-9) ++first;  // a sample at the start, to rounding, is not after it
+    ASSERT_LE(first + n, log.samples.size());
+    double crossing = kNaN, sum = 0.0;
+    const int chosen = side_of(log.samples[first + n - 1].cursor[h]);
+    for (size_t k = first; k < first + n; ++k) {
+      const scenarios::TrialSample& x = log.samples[k];
+      if (std::isnan(crossing) && std::abs(x.position[h]) > x_th) crossing = x.time - c.start;
+      const double target = !x.path.forked ? x.path.centre : chosen < 0 ? x.path.left : x.path.right;
+      sum += (x.cursor[h] - target) * (x.cursor[h] - target);
+    }
+    EXPECT_EQ(r.chosen, chosen);
+    EXPECT_NEAR(r.first_crossing_time, crossing, 1e-9) << "choice " << r.choice << " unit " << r.unit;
+    EXPECT_NEAR(r.rms, std::sqrt(sum / n), 1e-12 * r.rms);
   }
 }
 

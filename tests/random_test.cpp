@@ -10,7 +10,11 @@ namespace dyadsim::sim {
 namespace {
 
 constexpr int kDraws = 200000;
-constexpr double kMomentTol = 0.01;  // ≈ 4.5 standard errors at 200k draws
+// Each moment within 5 of its standard errors over kDraws draws (a correct generator
+// misses by more with probability < 1e-6); each standard error is the statistic's SD
+// over one draw, divided by sqrt(kDraws).
+constexpr double kZ = 5.0;
+double tol(double sd_one_draw) { return kZ * sd_one_draw / std::sqrt(double(kDraws)); }
 
 TEST(Stream, SameKeySameDraws) {
   Stream a({.seed = 7, .a = 1, .b = 2, .c = 3, .purpose = StreamPurpose::kTest});
@@ -44,17 +48,19 @@ TEST(Stream, UniformAndNormalMoments) {
     sn += n;
     sn2 += n * n;
   }
-  EXPECT_NEAR(su / kDraws, 0.5, kMomentTol);
-  EXPECT_NEAR(su2 / kDraws - std::pow(su / kDraws, 2), 1.0 / 12.0, kMomentTol);
-  EXPECT_NEAR(sn / kDraws, 0.0, kMomentTol);
-  EXPECT_NEAR(sn2 / kDraws, 1.0, 2 * kMomentTol);
+  // U(0, 1): SD 1/√12; (u − ½)² has SD √(1/80 − 1/144). N(0, 1): SD 1; n² has SD √2.
+  EXPECT_NEAR(su / kDraws, 0.5, tol(std::sqrt(1.0 / 12.0)));
+  EXPECT_NEAR(su2 / kDraws - std::pow(su / kDraws, 2), 1.0 / 12.0, tol(std::sqrt(1.0 / 80.0 - 1.0 / 144.0)));
+  EXPECT_NEAR(sn / kDraws, 0.0, tol(1.0));
+  EXPECT_NEAR(sn2 / kDraws, 1.0, tol(std::sqrt(2.0)));
 }
 
 TEST(Stream, BelowIsUniformOverItsRange) {
   Stream s({.seed = 3});
   std::vector<int> counts(3, 0);
   for (int i = 0; i < kDraws; ++i) ++counts[s.below(3)];
-  for (int c : counts) EXPECT_NEAR(c / double(kDraws), 1.0 / 3.0, kMomentTol);
+  // Each count is binomial: a fraction with SD √(⅓·⅔) per draw.
+  for (int c : counts) EXPECT_NEAR(c / double(kDraws), 1.0 / 3.0, tol(std::sqrt(2.0 / 9.0)));
 }
 
 TEST(Stream, PositionReplaysTheSameDraws) {

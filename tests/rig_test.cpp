@@ -67,6 +67,25 @@ TEST(Rig, TipForceAcceleratesTheReflectedInertia) {
   EXPECT_NEAR(in.finger_force[0] / a, p.handle.effective_mass(), test::kBareMassRelTol * p.handle.effective_mass());
 }
 
+TEST(Rig, ViscousFrictionSetsTheTerminalSpeedOfAPushedHandle) {
+  // A constant tip force F against the motor's viscous friction b, felt at the tip as
+  // c = b n² (n = r_s / (r_p R_h) motor radians per metre): the handle settles at
+  // v = F / c with time constant m / c. Here m / c = 0.05 s, run for 10 of them.
+  RigParams p = lossless_rig();
+  p.handle.cable_damping = 2.0;  // damps the cable mode the step excites
+  const double n = p.handle.ratio() / p.handle.handle_radius;
+  const double c = p.handle.effective_mass() / 0.05;  // N·s/m
+  p.handle.viscous_friction = c / (n * n);
+  ASSERT_NO_THROW(p.validate());
+  Rig rig(p, kOneHandle, {});
+  RigInput in;
+  in.finger_force[0] = 0.03;  // N
+  for (int k = 0; k < 500; ++k) ASSERT_TRUE(rig.step(in));
+  // exp(−10) of the transient is left, 5e-5 of v.
+  const double v = in.finger_force[0] / c;
+  EXPECT_NEAR(rig.handle(0).tip_velocity, v, 1e-4 * v);
+}
+
 TEST(Rig, ObjectIsAPointMassOnItsSlider) {
   const RigParams p = lossless_rig();
   Rig rig(p, {1, 2}, {});
@@ -75,6 +94,19 @@ TEST(Rig, ObjectIsAPointMassOnItsSlider) {
   for (int k = 0; k < 100; ++k) ASSERT_TRUE(rig.step(in));
   EXPECT_NEAR(rig.object(1).velocity, 0.2 / p.object.mass * 0.1, 1e-12);
   EXPECT_EQ(rig.object(0).position, 0.0);
+}
+
+TEST(Rig, ObjectDampingSetsItsTerminalSpeed) {
+  // F against −c v on mass m: v → F / c, with time constant m / c = 0.05 s; after 10 of
+  // them exp(−10) of the transient is left.
+  RigParams p = lossless_rig();
+  p.object.damping = p.object.mass / 0.05;  // N·s/m
+  Rig rig(p, {1, 1}, {});
+  RigInput in;
+  in.object_force[0] = 0.2;  // N
+  for (int k = 0; k < 500; ++k) ASSERT_TRUE(rig.step(in));
+  const double v = in.object_force[0] / p.object.damping;
+  EXPECT_NEAR(rig.object(0).velocity, v, 1e-4 * v);
 }
 
 TEST(Rig, LosslessRigTurningCoherentlyConservesEnergy) {

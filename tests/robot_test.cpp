@@ -68,6 +68,7 @@ struct Harness {
   std::function<double(double, double)> cursor = [](double, double hand) { return hand; };
   std::function<double(double)> force = [](double) { return 0.0; };
   double hand = 0.0, hand_v = 0.0, max_step = 0.0;
+  double force_on = 0.0;  // s: when leader_with_force starts pushing
   std::int64_t tick = 0;
   std::vector<Change> changes;
 
@@ -154,32 +155,61 @@ TEST(Robot, FollowsAHumanWhoInitiatesTheOtherSideByReplanningAtOnce) {
   EXPECT_NEAR(h.hand, -kXMax, 1e-9);
 }
 
-// A leader (target right) that feels `f` from `t_on` for `duration` seconds.
-Harness leader_with_force(double f, double duration, RobotParams p = {}) {
+// A leader (target right) that feels `f` on the `ticks` ticks from h.force_on.
+Harness leader_with_force_ticks(double f, int ticks, RobotParams p = {}) {
   Harness h(Side::kRight, 1, p);
   h.run_until_state(RobotState::kLeader);
-  const double t_on = h.time() + 0.1;
-  h.force = [=](double t) { return t >= t_on - 1e-9 && t < t_on + duration - 1e-9 ? f : 0.0; };
-  h.run_until(t_on + duration + 0.05);
+  const std::int64_t on = h.tick + 100;
+  h.force_on = static_cast<double>(on) * kDt;
+  h.force = [=](double t) {
+    const std::int64_t k = std::llround(t / kDt);
+    return k >= on && k < on + ticks ? f : 0.0;
+  };
+  h.run_until(h.force_on + ticks * kDt + 0.05);
   return h;
 }
+Harness leader_with_force(double f, double duration, RobotParams p = {}) {
+  return leader_with_force_ticks(f, static_cast<int>(std::lround(duration / kDt)), p);
+}
 
+// The hold time is 200 ticks: the condition must hold at the tick it began and at the
+// tick 0.2 s later, 201 ticks in all. 200 ticks are not enough.
 TEST(Robot, StaysLeaderUnderForceHeldShorterThanTheHoldTime) {
-  const Harness h = leader_with_force(kPush, 0.19);
+  const Harness h = leader_with_force_ticks(kPush, 200);
   EXPECT_EQ(h.robot.state(), RobotState::kLeader);
   EXPECT_EQ(h.robot.target_side(), Side::kRight);
 }
 
 TEST(Robot, LeavesLeaderModeForTheOtherSideUnderForceHeldForTheHoldTime) {
-  const Harness h = leader_with_force(kPush, 0.21);
+  const Harness h = leader_with_force_ticks(kPush, 201);
   EXPECT_EQ(h.robot.state(), RobotState::kFollower);
   EXPECT_EQ(h.robot.transition_cause(), "force above threshold for hold time");
   EXPECT_EQ(h.robot.target_side(), Side::kLeft);
   ASSERT_TRUE(h.robot.trajectory());
   EXPECT_EQ(h.robot.trajectory()->x1, -kXMax);
-  ASSERT_FALSE(h.changes.empty());
-  const double onset = h.changes.back().time - h.robot.params().hold_time_s;
-  EXPECT_NEAR(h.robot.trajectory()->t0 - onset, 0.2, kTickTol);
+  ASSERT_EQ(h.changes.size(), 3u);  // fork ahead, start time, the switch
+  // Exactly 200 ticks after the push began, and re-planned on that tick.
+  EXPECT_EQ(std::llround((h.changes.back().time - h.force_on) / kDt), 200);
+  EXPECT_EQ(h.robot.trajectory()->t0, h.changes.back().time);
+}
+
+TEST(Robot, AZeroHoldTimeSwitchesOnTheFirstTickOfTheForce) {
+  RobotParams p;
+  p.hold_time_s = 0.0;
+  const Harness h = leader_with_force_ticks(kPush, 1, p);
+  ASSERT_EQ(h.changes.size(), 3u);
+  EXPECT_EQ(std::llround((h.changes.back().time - h.force_on) / kDt), 0);
+}
+
+TEST(Robot, AForceExactlyAtTheThresholdDoesNotCount) {
+  // "Above the threshold": 0.7 N itself, held for a second, in either force mode.
+  const double at = RobotParams{}.force_threshold_N;
+  EXPECT_EQ(leader_with_force(at, 1.0).robot.state(), RobotState::kLeader);
+  EXPECT_EQ(leader_with_force(std::nextafter(at, 1.0), 1.0).robot.state(), RobotState::kFollower);
+  RobotParams literal;
+  literal.force_opposing_only = false;
+  EXPECT_EQ(leader_with_force(-at, 1.0, literal).robot.state(), RobotState::kLeader);
+  EXPECT_EQ(leader_with_force(-std::nextafter(at, 1.0), 1.0, literal).robot.state(), RobotState::kFollower);
 }
 
 TEST(Robot, IgnoresForcesUnderTheThresholdOrBroken) {

@@ -100,9 +100,25 @@ Scenario odd_scenario() {
   t.decision_scheme = DecisionScheme::kIndependent;
   s.protocol = {.dyads = 13, .trials_per_condition = 3, .order_a_probability = 1.0 / 3.0,
                 .robot_alone_trials = 0};
-  for (int i = 0; i < agents::kTraitCount; ++i) s.humans.traits[i].sd *= 1.0 / 3.0;
+  // Each trait's mean at its own fraction of its range, so a key bound to another trait
+  // reads back another value.
+  for (int i = 0; i < agents::kTraitCount; ++i) {
+    const agents::TraitInfo& t = agents::trait_table()[i];
+    s.humans.traits[i].mean = t.min + (t.max - t.min) * (0.21 + 0.031 * i);
+    s.humans.traits[i].sd *= 1.0 / 3.0;
+  }
+  // Every robot field off its default, and no two alike.
   s.robot.force_threshold_N = 0.1 + 0.2;
   s.robot.hold_time_s = 0.19;
+  s.robot.initiative_fraction = 0.27;
+  s.robot.start_time_mean_s = 0.81;
+  s.robot.start_time_sd_s = 0.13;
+  s.robot.one_extra_delay_s = 0.33;
+  s.robot.movement_time_s = 0.57;
+  s.robot.body_stiffness_N_m = 160.5;
+  s.robot.choice_stiffness_N_m = 410.25;
+  s.robot.damping_N_s_m = 2.75;
+  s.robot.lead_s = 0.085;
   s.robot.force_opposing_only = false;
   s.analysis = {.window = 1.9, .initiative_fraction = 0.25, .completion_fraction = 0.8,
                 .predictor_time = 0.85, .grid_step = 0.025, .include_training = true};

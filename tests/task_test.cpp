@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/random.h"
+
 namespace dyadsim::scenarios {
 namespace {
 
@@ -193,6 +195,38 @@ TEST(TaskTest, BalancedSchemeGivesEachTrialItsQuota) {
   EXPECT_EQ(count_types(Task::generate(p, task_key(1))), (std::array<int, 3>{8, 0, 8}));
   p.decision_weights = {1.0, 2.0, 4.0};  // quotas 2.29, 4.57, 9.14: the leftover goes to ONE
   EXPECT_EQ(count_types(Task::generate(p, task_key(1))), (std::array<int, 3>{2, 5, 9}));
+}
+
+TEST(TaskTest, BalancedQuotasAreLargestRemaindersForAnyWeights) {
+  // For N choices and weights w: quota_k = N w_k / Σw; each type gets floor(quota_k),
+  // and the seats left go one each to the largest remainders (equal ones in any order);
+  // a zero weight gets nothing.
+  sim::Stream rng({.seed = 5, .purpose = sim::StreamPurpose::kTest});
+  for (int trial = 0; trial < 300; ++trial) {
+    TaskParams p;
+    p.choices_per_trial = 3 + static_cast<int>(rng.below(14));
+    for (double& w : p.decision_weights) w = rng.uniform() * 10.0;
+    if (trial % 5 == 0) p.decision_weights[rng.below(3)] = 0.0;
+    const auto& w = p.decision_weights;
+    const double total = w[0] + w[1] + w[2];
+    if (!(total > 0.0)) continue;
+    const auto n = count_types(Task::generate(p, task_key(1, trial)));
+    ASSERT_EQ(n[0] + n[1] + n[2], p.choices_per_trial);
+    std::array<double, 3> remainder{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double quota = p.choices_per_trial * w[k] / total;
+      ASSERT_TRUE(n[k] == std::floor(quota) || n[k] == std::floor(quota) + 1) << "trial " << trial << " type " << k;
+      remainder[k] = quota - std::floor(quota);
+      if (w[k] == 0.0) ASSERT_EQ(n[k], 0);
+    }
+    for (std::size_t a = 0; a < 3; ++a)
+      for (std::size_t b = 0; b < 3; ++b) {
+        const double qa = p.choices_per_trial * w[a] / total, qb = p.choices_per_trial * w[b] / total;
+        const bool a_seated = n[a] > std::floor(qa), b_seated = n[b] > std::floor(qb);
+        if (a_seated && !b_seated && w[b] > 0.0)
+          ASSERT_GE(remainder[a], remainder[b]) << "trial " << trial << ": a leftover seat skipped a larger remainder";
+      }
+  }
 }
 
 TEST(TaskTest, BalancedSchemeShufflesTheOrder) {

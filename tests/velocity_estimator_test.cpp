@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -102,16 +103,25 @@ TEST(VelocityEstimator, QuantizedRampAveragesToSlope) {
   // a convex-combination filter stays inside that band once settled.
   const double counts_lo = std::floor(slope * kDt / kQuantum) * kQuantum / kDt;
   const double counts_hi = counts_lo + kQuantum / kDt;
-  double sum = 0.0;
+  double sum = 0.0, v_min = counts_hi, v_max = counts_lo;
   for (int k = kSettleTicks; k < kSettleTicks + kWindowTicks; ++k) {
     const double v = est.update(quantize(x0 + slope * k * kDt));
     ASSERT_GE(v, counts_lo - kRampTol) << "tick " << k;
     ASSERT_LE(v, counts_hi + kRampTol) << "tick " << k;
     sum += v;
+    v_min = std::min(v_min, v);
+    v_max = std::max(v_max, v);
   }
   EXPECT_NEAR(sum / kWindowTicks, slope, kQuantizedMeanTol);
-  // And it does smooth: the ripple is well inside the one-count band of the raw difference.
-  EXPECT_LT(kQuantizedMeanTol, 0.01 * (counts_hi - counts_lo));
+  // And it does smooth. The raw difference is 3 counts with a lone 2 after at least 3
+  // 3s (2.83 counts per tick): each lone 2 pulls the estimate down by alpha of its
+  // distance to 2 counts, and the next 3s pull it back within (1 − alpha)^3 of the band.
+  // So the ripple is alpha of the band, give or take (1 − alpha)^3 of it (2.3 % at
+  // 200 Hz); unfiltered it would be the whole band.
+  const double band = counts_hi - counts_lo, alpha = est.alpha(), settle = std::pow(1.0 - alpha, 3);
+  EXPECT_LE(v_max - v_min, (alpha + settle) * band);
+  EXPECT_GE(v_max - v_min, (alpha - settle) * band);
+  EXPECT_LT(alpha + settle, 1.0);
 }
 
 TEST(VelocityEstimator, SnapshotRestoreReplaysBitwise) {
