@@ -127,6 +127,10 @@ TEST(Findings, All28HoldOnASummaryAtEveryThreshold) {
   EXPECT_EQ(m.size(), 28u);
   for (const auto& [id, ok] : m) EXPECT_TRUE(ok) << id;
   for (const Relation& r : relations()) EXPECT_TRUE(m.count(id_of(r))) << id_of(r);
+  // The simulated column names the relation found: '~' at p = 0.05 exactly.
+  for (const FindingCheck& f : check_findings(holding_summary()))
+    for (const Relation& r : relations())
+      if (f.id == id_of(r)) EXPECT_EQ(f.simulated.substr(0, 1), std::string(1, r.rel)) << f.id << ": " << f.simulated;
 }
 
 TEST(Findings, EachFailsAloneOneStepAcrossItsThreshold) {

@@ -42,7 +42,8 @@ resume)
   # A batch folder refuses another scenario's replications, or another batch kind's.
   if run batch --scenario "$scenario" --seed 99 -n $n --out "$work/killed"; then echo "mixed two scenarios"; exit 1; fi
   if run batch --scenario "$scenario" --scripted -n $n --out "$work/killed"; then echo "mixed scripted and model agents"; exit 1; fi
-  if run batch --scenario "$scenario" --no-robot-fit -n $n --out "$work/killed"; then echo "mixed fitted and unfitted robots"; exit 1; fi ;;
+  if run batch --scenario "$scenario" --no-robot-fit -n $n --out "$work/killed"; then echo "mixed fitted and unfitted robots"; exit 1; fi
+  if run batch --scenario "$scenario" -n $((n - 1)) --out "$work/killed"; then echo "a smaller -n dropped a replication"; exit 1; fi ;;
 sweep)
   for j in 1 2; do
     run sweep --scenario "$scenario" --grid robot.force_threshold_N=0.5,0.9 --grid humans.start_mean.mean=0.6,0.7 -n 3 --jobs $j --out "$work/jobs$j"
