@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "analysis/experiment.h"
+#include "analysis/stats.h"
 #include "sim/random.h"
 #include "tests/scenario_fixture.h"
 
@@ -69,6 +70,39 @@ TEST(Regress, ToleranceIgnoresSeedToSeedSpreadAndReportsShiftsBeyondIt) {
   EXPECT_EQ(c.changes[0].figure, "/count");
   EXPECT_EQ(c.changes[1].figure, "/x");
   EXPECT_LT(c.changes[1].p, 0.01);
+}
+
+TEST(Regress, ToleranceCutsAtTheBenjaminiHochbergStepUp) {
+  // Four figures at alpha = 0.01 (cuts k·alpha/4 = 0.0025, 0.005, 0.0075, 0.01): two whose
+  // Welch p lie in (0.0025, 0.005], two far from a change. Each alone would fail the
+  // smallest cut, together the step-up at rank 2 reports both (Benjamini & Hochberg 1995).
+  const std::vector<json> base = {0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 1.0};
+  const auto shifted = [&](double d) {
+    std::vector<json> v;
+    for (const json& x : base) v.push_back(x.get<double>() + d);
+    return v;
+  };
+  const auto p_of = [&](double d) {
+    std::vector<double> a, b;
+    for (const json& x : base) a.push_back(x.get<double>()), b.push_back(x.get<double>() + d);
+    return welch_t_test(a, b).p;
+  };
+  // The shift whose p is `target` (p falls as the shift grows): bisection.
+  const auto shift_for = [&](double target) {
+    double lo = 0.0, hi = 5.0;
+    for (int i = 0; i < 100; ++i) ((p_of(0.5 * (lo + hi)) > target) ? lo : hi) = 0.5 * (lo + hi);
+    return hi;
+  };
+  const double d1 = shift_for(0.0040), d2 = shift_for(0.0045);
+  ASSERT_GT(p_of(d1), 0.0025);
+  ASSERT_LE(p_of(d2), 0.005);
+  const FigureTable old = {{"/a", base}, {"/b", base}, {"/c", base}, {"/d", base}};
+  const FigureTable now = {{"/a", shifted(d1)}, {"/b", shifted(d2)}, {"/c", shifted(0.05)}, {"/d", shifted(-0.02)}};
+  const Comparison c = compare_tolerance(old, now, 0.01);
+  ASSERT_EQ(c.changes.size(), 2u);
+  EXPECT_EQ(c.changes[0].figure, "/a");
+  EXPECT_EQ(c.changes[1].figure, "/b");
+  EXPECT_DOUBLE_EQ(c.threshold, p_of(d2));
 }
 
 TEST(Regress, DifferingKeysNamesTheScenarioKeysThatChanged) {
