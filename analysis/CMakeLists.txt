@@ -5,6 +5,7 @@ add_library(dyadsim_analysis
   extract.cpp
   predictors.cpp
   summary.cpp
+  summary_json.cpp
   report.cpp
   plots.cpp
   experiment.cpp

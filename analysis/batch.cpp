@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "analysis/stats.h"
+#include "analysis/summary_json.h"
 
 namespace dyadsim::analysis {
 
@@ -32,7 +33,7 @@ ordered_json aggregate(const std::vector<ReplicationResult>& reps) {
   a["replications"] = reps.size();
   size_t trials = 0, with = 0;  // diverged; written only if there are any (normal outputs unchanged)
   for (const ReplicationResult& r : reps) {
-    const size_t n = r.summary.contains("diverged_trials") ? r.summary["diverged_trials"].size() : 0;
+    const size_t n = r.summary.run ? r.summary.run->diverged_trials.size() : 0;
     trials += n, with += n > 0;
   }
   if (trials > 0) a["diverged"] = {{"trials", trials}, {"replications", with}};
@@ -40,7 +41,7 @@ ordered_json aggregate(const std::vector<ReplicationResult>& reps) {
   std::map<std::string, std::vector<double>> values;
   for (const ReplicationResult& r : reps) {
     std::vector<std::pair<std::string, double>> l;
-    leaves(r.summary, "", l);
+    leaves(to_json(r.summary), "", l);
     for (const auto& [k, v] : l) {
       if (!values.count(k)) order.push_back(k);
       values[k].push_back(v);

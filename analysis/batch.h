@@ -8,11 +8,12 @@
 #include <vector>
 
 #include "analysis/report.h"
+#include "analysis/summary.h"
 
 namespace dyadsim::analysis {
 
 struct ReplicationResult {
-  nlohmann::ordered_json summary;
+  RunSummary summary;
   std::vector<FindingCheck> findings;
 };
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "analysis/experiment.h"
+#include "analysis/summary_json.h"
 #include "scenarios/agent_factory.h"
 
 namespace dyadsim::analysis {
@@ -43,18 +44,84 @@ std::string format(double v) {
   return std::string(buf, r.ptr);
 }
 
-// A target's figure; null (a statistic undefined in this replication) reads as NaN. A path
-// that names no figure of summary.json is a mistake in the targets file, not a NaN.
-double read(const nlohmann::ordered_json& summary, const std::string& pointer) {
-  const nlohmann::ordered_json::json_pointer p(pointer);
-  if (!summary.contains(p))
-    throw std::invalid_argument("calibration target '" + pointer + "': no such figure in summary.json");
-  const auto& v = summary.at(p);
+// A statistic of a test by name; nullptr for an unknown name.
+const double* statistic(const TestResult& t, std::string_view stat, double& storage) {
+  if (stat == "n_a" || stat == "n_b") {
+    storage = stat == "n_a" ? t.n_a : t.n_b;
+    return &storage;
+  }
+  const std::array<std::pair<std::string_view, const double*>, 6> named = {
+      {{"mean_a", &t.mean_a}, {"mean_b", &t.mean_b}, {"t", &t.t}, {"df", &t.df}, {"p", &t.p}, {"p_welch", &t.p_welch}}};
+  for (const auto& [name, v] : named)
+    if (name == stat) return v;
+  return nullptr;
+}
+
+// A pointer into one of summary.json's arrays: its figures move when the array does.
+bool through_an_array(const std::string& pointer) {
+  for (size_t a = 1, b = 0; a <= pointer.size(); a = b + 1) {
+    b = std::min(pointer.find('/', a), pointer.size());
+    const std::string token = pointer.substr(a, b - a);
+    if (token == "-" || (!token.empty() && token.find_first_not_of("0123456789") == std::string::npos)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string CalibrationTarget::figure() const { return test.empty() ? summary : test + "/" + stat; }
+
+// Null (a statistic undefined in this replication) reads as NaN. A figure that summary.json
+// does not have is a mistake in the targets file, not a NaN.
+double CalibrationTarget::read(const RunSummary& s) const {
+  if (!test.empty()) {
+    const TestResult* t = s.test(test);
+    double storage = 0.0;
+    const double* v = t ? statistic(*t, stat, storage) : nullptr;
+    if (!v) throw std::invalid_argument("calibration target '" + figure() + "': no such figure in summary.json");
+    return *v;
+  }
+  const nlohmann::ordered_json j = to_json(s);
+  const nlohmann::ordered_json::json_pointer p(summary);
+  if (!j.contains(p))
+    throw std::invalid_argument("calibration target '" + summary + "': no such figure in summary.json");
+  const auto& v = j.at(p);
   if (v.is_null()) return NAN;
   if (!v.is_number())
-    throw std::invalid_argument("calibration target '" + pointer + "': summary.json holds " +
+    throw std::invalid_argument("calibration target '" + summary + "': summary.json holds " +
                                 std::string(v.type_name()) + " there, not a number");
   return v.get<double>();
+}
+
+namespace {
+
+// A target's figure named in a targets file: a known test id and statistic, or a pointer
+// to a number outside summary.json's arrays.
+void check_figure(const CalibrationTarget& c, const std::filesystem::path& file) {
+  if (!c.test.empty()) {
+    const std::vector<std::string>& ids = test_ids();
+    if (std::find(ids.begin(), ids.end(), c.test) == ids.end()) {
+      std::string known;
+      for (const std::string& id : ids) known += (known.empty() ? "" : ", ") + id;
+      bad(file, "targets[].test = '" + c.test + "': unknown test id (known: " + known + ")");
+    }
+    TestResult t;
+    double storage = 0.0;
+    if (!statistic(t, c.stat, storage))
+      bad(file, "targets[" + c.test + "].stat = '" + c.stat + "': expected mean_a, mean_b, n_a, n_b, t, df, p or p_welch");
+    return;
+  }
+  try {
+    (void)nlohmann::ordered_json::json_pointer(c.summary);
+  } catch (const nlohmann::json::exception&) {
+    bad(file, "targets[].summary = '" + c.summary + "': expected a JSON pointer into summary.json, e.g. /predictors/1C/accuracy");
+  }
+  if (through_an_array(c.summary))
+    bad(file, "targets[].summary = '" + c.summary +
+                  "': an array index, which moves when the array does; name a test by its id instead, e.g. "
+                  "{test: tableII.HFOP.SAME-OPPO, stat: t} (scenarios/calibration/README.md)");
+  if (!to_json(RunSummary{}).contains(nlohmann::ordered_json::json_pointer(c.summary)))
+    bad(file, "targets[].summary = '" + c.summary + "': no such figure in summary.json");
 }
 
 }  // namespace
@@ -80,14 +147,14 @@ CalibrationSpec load_calibration_spec(const std::filesystem::path& file) {
   only_keys(root, file, "", {"targets", "parameters", "conditions", "evaluations", "replications"});
   CalibrationSpec s;
   for (const auto& t : root["targets"]) {
-    only_keys(t, file, "targets[].", {"summary", "value", "at_least", "at_most", "scale", "weight"});
+    only_keys(t, file, "targets[].", {"test", "stat", "summary", "value", "at_least", "at_most", "scale", "weight"});
     CalibrationTarget c;
-    c.summary = t["summary"].as<std::string>();
-    try {
-      (void)nlohmann::ordered_json::json_pointer(c.summary);
-    } catch (const nlohmann::json::exception&) {
-      bad(file, "targets[].summary = '" + c.summary + "': expected a JSON pointer into summary.json, e.g. /hfop/...");
-    }
+    if (bool(t["test"]) == bool(t["summary"])) bad(file, "targets[]: needs exactly one of test, summary");
+    if (t["stat"] && !t["test"]) bad(file, "targets[" + t["summary"].as<std::string>() + "].stat: only with test");
+    if (t["test"]) c.test = t["test"].as<std::string>();
+    if (t["stat"]) c.stat = t["stat"].as<std::string>();
+    if (t["summary"]) c.summary = t["summary"].as<std::string>();
+    check_figure(c, file);
     using Bound = CalibrationTarget::Bound;
     const std::array<std::pair<const char*, Bound>, 3> kinds = {
         {{"value", Bound::kValue}, {"at_least", Bound::kAtLeast}, {"at_most", Bound::kAtMost}}};
@@ -98,11 +165,11 @@ CalibrationSpec load_calibration_spec(const std::filesystem::path& file) {
         c.bound = bound;
         c.value = number(t[name], file, std::string("targets[].") + name);
       }
-    if (given != 1) bad(file, "targets[" + c.summary + "]: needs exactly one of value, at_least, at_most");
+    if (given != 1) bad(file, "targets[" + c.figure() + "]: needs exactly one of value, at_least, at_most");
     if (t["scale"]) c.scale = number(t["scale"], file, "targets[].scale");
     if (t["weight"]) c.weight = number(t["weight"], file, "targets[].weight");
-    if (!(c.scale > 0)) bad(file, "targets[" + c.summary + "].scale = " + format(c.scale) + ": must be > 0");
-    if (!(c.weight >= 0)) bad(file, "targets[" + c.summary + "].weight = " + format(c.weight) + ": must be >= 0");
+    if (!(c.scale > 0)) bad(file, "targets[" + c.figure() + "].scale = " + format(c.scale) + ": must be > 0");
+    if (!(c.weight >= 0)) bad(file, "targets[" + c.figure() + "].weight = " + format(c.weight) + ": must be >= 0");
     s.targets.push_back(c);
   }
   const std::vector<std::string> keys = scenarios::scenario_keys();
@@ -167,7 +234,7 @@ CalibrationResult calibrate(const scenarios::Scenario& start, const CalibrationS
       Experiment e = run_experiment(s, scenarios::make_agents(s), jobs, r, spec.conditions);
       diverged = diverged || !e.diverged.empty();
       const Analysis a = analyse(e.records, s);
-      for (size_t k = 0; k < spec.targets.size(); ++k) sum[k] += read(a.summary, spec.targets[k].summary);
+      for (size_t k = 0; k < spec.targets.size(); ++k) sum[k] += spec.targets[k].read(a.summary);
     }
     for (size_t k = 0; k < spec.targets.size(); ++k) {
       const CalibrationTarget& t = spec.targets[k];

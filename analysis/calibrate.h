@@ -1,7 +1,7 @@
 // Calibration of the synthetic population against the paper's findings: a procedure,
-// not hand tuning. A targets file names summary figures (JSON pointers into
-// summary.json) with the paper's values and tolerances, and the scenario keys to tune with
-// their initial steps. Coordinate descent with step halving minimises
+// not hand tuning. A targets file names summary figures (a test by its id and statistic,
+// or a JSON pointer into summary.json outside its arrays) with the paper's values and
+// tolerances, and the scenario keys to tune with their initial steps. Coordinate descent with step halving minimises
 //   loss = Σ weight · ((simulated − target) / scale)²
 // over seeded runs of the protocol's HFOP and ALONE trials (or those the file names), each
 // target the mean of its figure over a fixed set of replications. A one-sided target (a
@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "controllers/condition.h"
+#include "analysis/summary.h"
 #include "scenarios/scenario.h"
 
 namespace dyadsim::analysis {
@@ -23,11 +24,20 @@ struct CalibrationTarget {
   // kValue: the figure should equal `value`; kAtLeast / kAtMost: it should not fall below /
   // rise above it (YAML: exactly one of value, at_least, at_most).
   enum class Bound { kValue, kAtLeast, kAtMost };
-  std::string summary;  // JSON pointer into summary.json, e.g. "/predictors/1C/accuracy"
+  // The figure: `summary`, a JSON pointer into summary.json that names no array element,
+  // e.g. "/predictors/1C/accuracy"; or, when `test` is set, a test (RunSummary::test) by id
+  // and statistic, e.g. test "tableIII.SAME.ALONE-HFOP", stat "t".
+  std::string summary;  // "<test>/<stat>" or the pointer: calibration.csv's column
+  // The figure's value in a summary (NaN if undefined there). Throws std::invalid_argument
+  // naming the figure if the summary has no such figure.
+  double read(const RunSummary& s) const;
   double value = 0.0;   // the paper's value, or the bound
   double scale = 1.0;   // > 0: a deviation of one scale costs 1
   double weight = 1.0;  // >= 0
   Bound bound = Bound::kValue;
+  std::string test;
+  std::string stat = "t";  // mean_a, mean_b, n_a, n_b, t, df, p or p_welch
+  std::string figure() const;  // "<test>/<stat>" or the pointer: calibration.csv's column
   // The signed deviation in scales that the loss squares: 0 on the allowed side of a bound.
   double deviation(double simulated) const;
 };

@@ -107,27 +107,13 @@ Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, in
   r.experiment.trials += robot.trials;
 
   r.analysis = analyse(r.experiment.records, r.scenario);
-  nlohmann::ordered_json& s = r.analysis.summary;
-  nlohmann::ordered_json diverged = nlohmann::ordered_json::array();
-  for (const auto& d : r.experiment.diverged) diverged.push_back({{"trial", d.trial}, {"time_s", d.time}, {"what", d.what}});
-  s["diverged_trials"] = diverged;
-  s["agents"] = phase.scripted ? "scripted" : "model";
-  s["replication"] = phase.replication;
-  const RobotFit& fit = r.fit;
-  s["robot_fit"] = phase.fit_robot ? nlohmann::ordered_json{{"from_hfop_leaders", fit.n},
-                                                            {"leader_start_mean_s", fit.leader_mean_s},
-                                                            {"leader_start_sd_s", fit.leader_sd_s},
-                                                            {"reaches", fit.reaches},
-                                                            {"movement_time_s", fit.movement_time_s},
-                                                            {"onset_offset_s", fit.onset_offset_s},
-                                                            {"start_time_mean_s", fit.start_time_mean_s},
-                                                            {"start_time_sd_s", fit.start_time_sd_s},
-                                                            {"choice_stiffness_N_m", fit.choice_stiffness_N_m},
-                                                            {"alone_body_rms_m", fit.alone_body_rms_m},
-                                                            {"body_rms_m", fit.body_rms_m},
-                                                            {"body_stiffness_N_m", fit.body_stiffness_N_m}}
-                                   : nlohmann::ordered_json(nullptr);
-  r.findings = check_findings(s);
+  RunInfo info;
+  for (const auto& d : r.experiment.diverged) info.diverged_trials.push_back({d.trial, d.time, d.what});
+  info.agents = phase.scripted ? "scripted" : "model";
+  info.replication = phase.replication;
+  if (phase.fit_robot) info.robot_fit = r.fit;
+  r.analysis.summary.run = std::move(info);
+  r.findings = check_findings(r.analysis.summary);
   return r;
 }
 

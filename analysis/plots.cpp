@@ -20,12 +20,11 @@ namespace dyadsim::analysis {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::ordered_json;
 
-std::string value(const ordered_json& v) {
-  if (!v.is_number()) return "NaN";
+std::string value(double v) {
+  if (!std::isfinite(v)) return "NaN";
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v.get<double>());
+  std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
 
@@ -47,16 +46,17 @@ void save(const fs::path& file, const std::string& text) {
 PlotResult write_plots(const Analysis& a, const std::vector<ChoiceRecord>& records, const fs::path& dir) {
   const fs::path plots = dir / "plots";
   fs::create_directories(plots);
-  const ordered_json& s = a.summary;
+  const RunSummary& s = a.summary;
   std::vector<std::pair<std::string, std::string>> scripts;  // name, gnuplot body
 
   {  // Figure 3: performance by condition × decision type, mean ± SD.
     std::ostringstream d;
     d << "# condition SAME_mean SAME_sd ONE_mean ONE_sd OPPO_mean OPPO_sd\n";
-    for (const char* c : {"ALONE", "HFOP", "HRP", "ROBOT_ALONE"}) {
-      d << c;
-      for (const char* t : {"SAME", "ONE", "OPPO"})
-        d << ' ' << value(s["performance"][c][t]["mean"]) << ' ' << value(s["performance"][c][t]["sd"]);
+    using controllers::Condition;
+    for (Condition c : {Condition::kAlone, Condition::kHfop, Condition::kHrp, Condition::kRobotAlone}) {
+      d << controllers::to_string(c);
+      const ConditionPerformance& p = s.performance_of(c);
+      for (const Summary* t : {&p.same, &p.one, &p.oppo}) d << ' ' << value(t->mean) << ' ' << value(t->sd);
       d << '\n';
     }
     save(plots / "performance.dat", d.str());

@@ -7,6 +7,7 @@
 
 #include "analysis/report.h"
 #include "analysis/stats.h"
+#include "analysis/summary_json.h"
 
 namespace dyadsim::analysis {
 
@@ -63,7 +64,7 @@ FigureTable figure_table(const std::vector<ordered_json>& summaries) {
   for (size_t r = 0; r < summaries.size(); ++r) {
     std::vector<std::pair<std::string, json>> leaves;
     flatten(summaries[r], "", leaves);
-    for (const FindingCheck& f : check_findings(summaries[r])) leaves.emplace_back("/findings/" + f.id, f.reproduced ? 1 : 0);
+    for (const FindingCheck& f : check_findings(to_summary(summaries[r]))) leaves.emplace_back("/findings/" + f.id, f.reproduced ? 1 : 0);
     for (auto& [k, v] : leaves) {
       std::vector<json>& column = t[k];
       column.resize(r, json(nullptr));  // absent in earlier replications: null

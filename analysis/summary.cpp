@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <span>
 
@@ -15,14 +16,10 @@ namespace {
 
 using controllers::Condition;
 using scenarios::DecisionType;
-using nlohmann::ordered_json;
 
 constexpr std::array<Condition, 4> kConditions = {Condition::kHfop, Condition::kHrp, Condition::kAlone,
                                                   Condition::kRobotAlone};
 constexpr std::array<DecisionType, 3> kTypes = {DecisionType::kSame, DecisionType::kOne, DecisionType::kOppo};
-
-// JSON has no NaN: undefined figures are null.
-ordered_json number(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
 
 std::vector<double> performance_of(const std::vector<const ChoiceRecord*>& s, Condition c,
                                    const DecisionType* type) {
@@ -39,28 +36,92 @@ std::string cell(Condition c, const DecisionType* t) {
   return s;
 }
 
-ordered_json test_json(const std::string& a, const std::string& b, std::span<const double> x,
-                       std::span<const double> y) {
+// One two-sample comparison of summary.json's t_tests: its id and the cells compared.
+struct PlannedTest {
+  std::string id;
+  Condition ca, cb;
+  std::optional<DecisionType> ta, tb;  // none: all decision types
+};
+
+// Table II (types within a condition), Table III (conditions within a type), the robot alone.
+std::vector<PlannedTest> test_plan() {
+  std::vector<PlannedTest> plan;
+  const std::array<std::pair<DecisionType, DecisionType>, 3> type_pairs = {
+      {{DecisionType::kSame, DecisionType::kOne}, {DecisionType::kSame, DecisionType::kOppo},
+       {DecisionType::kOne, DecisionType::kOppo}}};
+  for (Condition c : {Condition::kHfop, Condition::kHrp, Condition::kAlone})
+    for (const auto& [x, y] : type_pairs)
+      plan.push_back({"tableII." + std::string(controllers::to_string(c)) + "." + std::string(scenarios::to_string(x)) +
+                          "-" + std::string(scenarios::to_string(y)),
+                      c, c, x, y});
+  const std::array<std::pair<Condition, Condition>, 3> cond_pairs = {
+      {{Condition::kAlone, Condition::kHfop}, {Condition::kHrp, Condition::kHfop}, {Condition::kAlone, Condition::kHrp}}};
+  for (const DecisionType& t : kTypes)
+    for (const auto& [x, y] : cond_pairs)
+      plan.push_back({"tableIII." + std::string(scenarios::to_string(t)) + "." + std::string(controllers::to_string(x)) +
+                          "-" + std::string(controllers::to_string(y)),
+                      x, y, t, t});
+  for (Condition c : {Condition::kHfop, Condition::kAlone})
+    plan.push_back({"robot_alone." + std::string(controllers::to_string(c)), Condition::kRobotAlone, c, {}, {}});
+  return plan;
+}
+
+constexpr std::array<Condition, 2> kStartConditions = {Condition::kHfop, Condition::kHrp};
+std::string start_id(Condition c) { return "starts." + std::string(controllers::to_string(c)) + ".leader-follower"; }
+
+TestResult two_sample(std::string id, const std::string& a, const std::string& b, std::span<const double> x,
+                      std::span<const double> y) {
   const TTest s = student_t_test(x, y);
   const TTest w = welch_t_test(x, y);
   const Summary sx = summarize(x), sy = summarize(y);
-  return {{"a", a}, {"b", b}, {"mean_a", number(sx.mean)}, {"mean_b", number(sy.mean)},
-          {"n_a", sx.n}, {"n_b", sy.n}, {"t", number(s.t)}, {"df", number(s.df)}, {"p", number(s.p)},
-          {"p_welch", number(w.p)}, {"marks", significance_marks(s.p)}};
+  return {std::move(id), a, b, sx.mean, sy.mean, sx.n, sy.n, s.t, s.df, s.p, w.p, significance_marks(s.p)};
 }
 
 }  // namespace
 
+const Summary& ConditionPerformance::of(DecisionType t) const {
+  switch (t) {
+    case DecisionType::kOne: return one;
+    case DecisionType::kOppo: return oppo;
+    case DecisionType::kSame: break;
+  }
+  return same;
+}
+
+const ConditionPerformance& RunSummary::performance_of(Condition c) const {
+  return performance.at(static_cast<size_t>(c));
+}
+
+const PredictorResult& RunSummary::predictor(Predictor p) const { return predictors.at(static_cast<size_t>(p)); }
+
+const TestResult* RunSummary::test(std::string_view id) const {
+  for (const TestResult& t : t_tests)
+    if (t.id == id) return &t;
+  for (const TestResult& t : start_times)
+    if (t.id == id) return &t;
+  return nullptr;
+}
+
+const std::vector<std::string>& test_ids() {
+  static const std::vector<std::string> ids = [] {
+    std::vector<std::string> v;
+    for (const PlannedTest& t : test_plan()) v.push_back(t.id);
+    for (Condition c : kStartConditions) v.push_back(start_id(c));
+    return v;
+  }();
+  return ids;
+}
+
 Analysis analyse(std::vector<ChoiceRecord>& records, const scenarios::Scenario& sc) {
   Analysis a;
-  ordered_json& j = a.summary;
+  RunSummary& j = a.summary;
   const auto& ap = sc.analysis;
 
   // Recorded choices, training included (the paper's counts): the protocol's, whether or
   // not its training trials were simulated.
   const scenarios::ChoiceCounts n =
       scenarios::recorded_choices(scenarios::expand_protocol(sc.protocol, sc.seed), sc.task.choices_per_trial);
-  const ordered_json recorded = {{"HFOP", n.hfop}, {"HRP", n.hrp}, {"ALONE", n.alone}, {"ROBOT_ALONE", n.robot_alone}};
+  j.choices_recorded = {n.hfop, n.hrp, n.alone, n.robot_alone};
 
   // The analysed sample, and its performance.
   std::vector<ChoiceRecord*> analysed_mut;
@@ -73,27 +134,17 @@ Analysis analyse(std::vector<ChoiceRecord>& records, const scenarios::Scenario& 
     if (r->condition == Condition::kHfop) hfop.push_back(r);
 
   // Table I: predictors on the human-human (HFOP) choices.
-  ordered_json predictors = ordered_json::object();
   for (Predictor p : kAllPredictors) {
     const PredictorFit f = fit_predictor(hfop, p, ap.predictor_time, ap.grid_step);
     a.predictors.push_back(f);
-    predictors[std::string(to_string(p))] = {{"accuracy", number(f.accuracy)},
-                                             {"cv_accuracy", number(f.cv_accuracy)},
-                                             {"t_start_s", f.t_start},
-                                             {"t_stop_s", f.t_stop},
-                                             {"n", f.n}};
+    j.predictors.at(static_cast<size_t>(p)) = {f.accuracy, f.cv_accuracy, f.t_start, f.t_stop, f.n};
   }
   const FirstCrossing fc = first_crossing(hfop, ap.initiative_fraction, sc.task.x_max, ap.window);
-  predictors["1C"] = {{"accuracy", number(fc.accuracy)}, {"threshold_fraction", ap.initiative_fraction},
-                      {"mean_time_s", number(fc.mean_time)}, {"crossed", fc.crossed}, {"n", fc.n}};
-  j["predictors"] = predictors;
+  j.first_crossing = {fc.accuracy, ap.initiative_fraction, fc.mean_time, fc.crossed, fc.n};
   for (int i = 1; i <= 12; ++i)
     a.threshold_sweep.push_back(first_crossing(hfop, 0.05 * i, sc.task.x_max, ap.window));
-  ordered_json sweep = ordered_json::array();
   for (const FirstCrossing& f : a.threshold_sweep)
-    sweep.push_back({{"threshold_fraction", f.threshold_fraction}, {"accuracy", number(f.accuracy)},
-                     {"mean_time_s", number(f.mean_time)}});
-  j["first_crossing_vs_threshold"] = sweep;
+    j.first_crossing_vs_threshold.push_back({f.threshold_fraction, f.accuracy, f.mean_time});
   a.accuracy_curve = accuracy_vs_time(hfop, ap.initiative_fraction, sc.task.x_max, ap.window, ap.grid_step);
 
   // Motion completion and its margin after the first crossing.
@@ -108,47 +159,29 @@ Analysis analyse(std::vector<ChoiceRecord>& records, const scenarios::Scenario& 
       if (!(m >= margin_min)) margin_min = m;
     }
   }
-  j["motions_completed_at_0_9s_fraction"] = hfop.empty() ? ordered_json(nullptr)
-                                                          : ordered_json(double(complete) / hfop.size());
-  j["crossing_to_completion_s"] = {{"mean", number(margins ? margin_sum / margins : kNaN)},
-                                   {"min", number(margin_min)}, {"n", margins}};
+  j.completed_at_predictor_time_fraction = hfop.empty() ? kNaN : double(complete) / hfop.size();
+  j.crossing_to_completion_s = {margins ? margin_sum / margins : kNaN, margin_min, margins};
 
   // Performance by condition × decision type.
-  ordered_json perf = ordered_json::object();
   for (Condition c : kConditions) {
-    ordered_json by_type = ordered_json::object();
-    for (const DecisionType& t : kTypes) {
-      const Summary s = summarize(performance_of(analysed, c, &t));
-      by_type[std::string(scenarios::to_string(t))] = {{"mean", number(s.mean)}, {"sd", number(s.sd)}, {"n", s.n}};
-    }
-    const Summary all = summarize(performance_of(analysed, c, nullptr));
-    by_type["ALL"] = {{"mean", number(all.mean)}, {"sd", number(all.sd)}, {"n", all.n}};
-    perf[std::string(controllers::to_string(c))] = by_type;
+    ConditionPerformance& p = j.performance.at(static_cast<size_t>(c));
+    Summary* by_type[] = {&p.same, &p.one, &p.oppo};  // kTypes order
+    for (size_t k = 0; k < kTypes.size(); ++k) *by_type[k] = summarize(performance_of(analysed, c, &kTypes[k]));
+    p.all = summarize(performance_of(analysed, c, nullptr));
   }
-  j["performance"] = perf;
-  j["rms_max_m"] = number(a.rms_max);
+  j.rms_max_m = a.rms_max;
 
   // Tables II and III, and the robot alone.
-  ordered_json tests = ordered_json::array();
-  const std::array<std::pair<DecisionType, DecisionType>, 3> type_pairs = {
-      {{DecisionType::kSame, DecisionType::kOne}, {DecisionType::kSame, DecisionType::kOppo},
-       {DecisionType::kOne, DecisionType::kOppo}}};
-  for (Condition c : {Condition::kHfop, Condition::kHrp, Condition::kAlone})
-    for (const auto& [x, y] : type_pairs)
-      tests.push_back(test_json(cell(c, &x), cell(c, &y), performance_of(analysed, c, &x), performance_of(analysed, c, &y)));
-  const std::array<std::pair<Condition, Condition>, 3> cond_pairs = {
-      {{Condition::kAlone, Condition::kHfop}, {Condition::kHrp, Condition::kHfop}, {Condition::kAlone, Condition::kHrp}}};
-  for (const DecisionType& t : kTypes)
-    for (const auto& [x, y] : cond_pairs)
-      tests.push_back(test_json(cell(x, &t), cell(y, &t), performance_of(analysed, x, &t), performance_of(analysed, y, &t)));
-  for (Condition c : {Condition::kHfop, Condition::kAlone})
-    tests.push_back(test_json(cell(Condition::kRobotAlone, nullptr), cell(c, nullptr),
-                              performance_of(analysed, Condition::kRobotAlone, nullptr), performance_of(analysed, c, nullptr)));
-  j["t_tests"] = tests;
+  for (const PlannedTest& t : test_plan()) {
+    const DecisionType* ta = t.ta ? &*t.ta : nullptr;
+    const DecisionType* tb = t.tb ? &*t.tb : nullptr;
+    j.t_tests.push_back(two_sample(t.id, cell(t.ca, ta), cell(t.cb, tb), performance_of(analysed, t.ca, ta),
+                                   performance_of(analysed, t.cb, tb)));
+  }
 
   // Starting times of leaders and followers.
-  ordered_json starts = ordered_json::object();
-  for (Condition c : {Condition::kHfop, Condition::kHrp}) {
+  for (size_t i = 0; i < kStartConditions.size(); ++i) {
+    const Condition c = kStartConditions[i];
     std::vector<double> lead, follow;
     for (const ChoiceRecord* r : analysed)
       if (r->condition == c && r->leader >= 0) {
@@ -159,12 +192,9 @@ Analysis analyse(std::vector<ChoiceRecord>& records, const scenarios::Scenario& 
     // two-sample Welch test is reported beside it).
     const Summary l = summarize(lead), f = summarize(follow);
     const TTest t = paired_t_test(lead, follow);
-    starts[std::string(controllers::to_string(c))] = {{"leader_mean_s", number(l.mean)}, {"follower_mean_s", number(f.mean)},
-                                                      {"n_leader", l.n}, {"n_follower", f.n},
-                                                      {"t", number(t.t)}, {"df", number(t.df)}, {"p", number(t.p)},
-                                                      {"p_welch", number(welch_t_test(lead, follow).p)}};
+    j.start_times[i] = {start_id(c), "leaders", "followers", l.mean, f.mean, l.n, f.n,
+                        t.t, t.df, t.p, welch_t_test(lead, follow).p, ""};
   }
-  j["start_times"] = starts;
 
   // Dominance in HRP: who led, the human (partner 0) or the robot.
   // Conflicts (OPPO) won by the robot: its side was taken.
@@ -179,13 +209,9 @@ Analysis analyse(std::vector<ChoiceRecord>& records, const scenarios::Scenario& 
       }
     }
   const BinomialTest b = binomial_test(human, led, 0.5);
-  j["dominance"] = {{"human_lead_fraction", number(led ? double(human) / led : kNaN)},
-                    {"robot_lead_fraction", number(led ? double(led - human) / led : kNaN)},
-                    {"n", led}, {"p", number(b.p)},
-                    {"conflicts_won_by_robot_fraction", number(conflicts ? double(robot_won) / conflicts : kNaN)},
-                    {"conflicts", conflicts}};
-  j["choices_recorded"] = recorded;
-  j["choices_analysed"] = analysed.size();
+  j.dominance = {led ? double(human) / led : kNaN, led ? double(led - human) / led : kNaN, led, b.p,
+                 conflicts ? double(robot_won) / conflicts : kNaN, conflicts};
+  j.choices_analysed = static_cast<int>(analysed.size());
   return a;
 }
 

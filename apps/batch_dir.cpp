@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "analysis/experiment.h"
+#include "analysis/summary_json.h"
 #include "apps/atomic_file.h"
 #include "apps/json_file.h"
 #include "apps/output_set.h"
@@ -183,7 +184,7 @@ std::optional<std::string> finished_replication(const std::filesystem::path& dir
 }
 
 std::string replication_summary(const scenarios::Scenario& sc, const BatchSpec& spec, int r, int jobs) {
-  return reproduce_replication(sc, spec, r, jobs).analysis.summary.dump(2) + '\n';
+  return analysis::to_json(reproduce_replication(sc, spec, r, jobs).analysis.summary).dump(2) + '\n';
 }
 
 std::string run_replication(const std::filesystem::path& dir, const scenarios::Scenario& sc, const BatchSpec& spec,
@@ -195,7 +196,7 @@ std::string run_replication(const std::filesystem::path& dir, const scenarios::S
   if (!run.experiment.diverged.empty())
     std::cerr << "dyadsim batch: replication " << r << ": " << analysis::describe_diverged(run.experiment.diverged)
               << " (listed in its summary.json)\n";
-  const std::string summary = run.analysis.summary.dump(2) + '\n';
+  const std::string summary = analysis::to_json(run.analysis.summary).dump(2) + '\n';
   write_file_atomic(rep / "choices.csv",
                     [&](std::ostream& os) { analysis::write_choices_csv(run.experiment.records, run.analysis, os); });
   fault_point("batch", "replication");
@@ -206,7 +207,7 @@ std::string run_replication(const std::filesystem::path& dir, const scenarios::S
 
 analysis::ReplicationResult parse_replication(const std::string& summary_text) {
   analysis::ReplicationResult rep;
-  rep.summary = parse_json(summary_text, "a replication's summary.json");
+  rep.summary = analysis::to_summary(parse_json(summary_text, "a replication's summary.json"));
   rep.findings = analysis::check_findings(rep.summary);
   return rep;
 }

@@ -82,7 +82,7 @@ void run_batch(const Options& o, const MpiWorld* mpi) {
   std::string diverged;  // replications recorded with diverged trials (by an earlier --keep-going run)
   for (const auto& [r, text] : by_r) {
     reps.push_back(parse_replication(text));
-    if (!reps.back().summary.value("diverged_trials", nlohmann::ordered_json::array()).empty())
+    if (const auto& run = reps.back().summary.run; run && !run->diverged_trials.empty())
       diverged += (diverged.empty() ? "" : ", ") + replication_dir("", r).string();
   }
   if (!diverged.empty() && !spec.keep_going)

@@ -44,7 +44,7 @@ void add_calibrate_command(CLI::App& app) {
     std::ofstream log(log_path, std::ios::trunc);
     log << "evaluation,accepted,loss";
     for (const auto& p : spec.parameters) log << ',' << p.key;
-    for (const auto& t : spec.targets) log << ",sim:" << t.summary;
+    for (const auto& t : spec.targets) log << ",sim:" << t.figure();
     log << '\n';
     auto num = [&](double v) {
       char buf[32];

@@ -98,7 +98,7 @@ void add_regress_command(CLI::App& app) {
       });
     }
     std::vector<nlohmann::ordered_json> summaries;
-    for (const std::string& t : texts) summaries.push_back(parse_replication(t).summary);
+    for (const std::string& t : texts) summaries.push_back(parse_json(t, "a replication's summary.json"));
     const analysis::FigureTable now = analysis::figure_table(summaries);
     if (o->update) {
       const auto b = analysis::make_baseline(yaml, batch_manifest(spec), now);

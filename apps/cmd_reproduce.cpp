@@ -6,6 +6,7 @@
 #include "analysis/experiment.h"
 #include "analysis/plots.h"
 #include "analysis/report.h"
+#include "analysis/summary_json.h"
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
 #include "apps/diverged.h"
@@ -54,7 +55,7 @@ void add_reproduce_command(CLI::App& app) {
     if (!plots.warning.empty()) std::cerr << "dyadsim reproduce: " << plots.warning << '\n';
 
     write_file_atomic(out / "choices.csv", [&](std::ostream& os) { analysis::write_choices_csv(e.records, a, os); });
-    write_file_atomic(out / "summary.json", [&](std::ostream& os) { os << a.summary.dump(2) << '\n'; });
+    write_file_atomic(out / "summary.json", [&](std::ostream& os) { os << analysis::to_json(a.summary).dump(2) << '\n'; });
     write_file_atomic(out / "report.md", [&](std::ostream& os) { analysis::write_report_md(a.summary, findings, os); });
     write_file_atomic(out / "index.html",
                       [&](std::ostream& os) { analysis::write_report_html(a.summary, findings, plots.images, os); });

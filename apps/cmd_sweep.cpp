@@ -7,10 +7,13 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <tuple>
 
 #include "analysis/batch.h"
 #include "analysis/experiment.h"
+#include "analysis/paper.h"
 #include "analysis/plots.h"
+#include "analysis/stats.h"
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
 #include "apps/diverged.h"
@@ -41,9 +44,17 @@ Axis parse_axis(const std::string& spec) {
   return a;
 }
 
-double fig(const nlohmann::ordered_json& agg, const std::string& pointer) {
-  const auto& f = agg["figures"];
-  return f.contains(pointer) && f[pointer]["mean"].is_number() ? f[pointer]["mean"].get<double>() : NAN;
+using Figure = double (*)(const analysis::RunSummary&);
+
+// A figure's mean over a cell's replications, undefined ones skipped (aggregate.json's mean).
+double mean_of(const std::vector<analysis::ReplicationResult>& reps, Figure figure) {
+  std::vector<double> v;
+  for (const analysis::ReplicationResult& r : reps) v.push_back(figure(r.summary));
+  return analysis::summarize(v).mean;
+}
+
+double hrp(const analysis::RunSummary& s, scenarios::DecisionType t) {
+  return s.performance_of(controllers::Condition::kHrp).of(t).mean;
 }
 
 std::string num(double v) {
@@ -163,13 +174,18 @@ void add_sweep_command(CLI::App& app) {
       with_cell["cell"] = cells[c];
       write_file_atomic(out / name / "aggregate.json", [&](std::ostream& os) { os << with_cell.dump(2) << '\n'; });
       for (const std::string& set : cells[c]) csv += set.substr(set.find('=') + 1) + ",";
-      const double same = fig(agg, "/performance/HRP/SAME/mean"), one = fig(agg, "/performance/HRP/ONE/mean"),
-                   oppo = fig(agg, "/performance/HRP/OPPO/mean"), lead = fig(agg, "/dominance/human_lead_fraction"),
-                   won = fig(agg, "/dominance/conflicts_won_by_robot_fraction");
+      using scenarios::DecisionType;
+      const auto& reps = results[c];
+      const double same = mean_of(reps, [](const analysis::RunSummary& s) { return hrp(s, DecisionType::kSame); }),
+                   one = mean_of(reps, [](const analysis::RunSummary& s) { return hrp(s, DecisionType::kOne); }),
+                   oppo = mean_of(reps, [](const analysis::RunSummary& s) { return hrp(s, DecisionType::kOppo); }),
+                   lead = mean_of(reps, [](const analysis::RunSummary& s) { return s.dominance.human_lead_fraction; }),
+                   won = mean_of(reps, [](const analysis::RunSummary& s) { return s.dominance.conflicts_won_by_robot_fraction; });
       csv += num(same) + "," + num(one) + "," + num(oppo) + "," + num(lead) + "," + num(won);
       for (const auto& f : agg["findings"]) csv += "," + num(f["fraction_reproduced"].get<double>());
       csv += '\n';
-      if (std::abs(lead - 0.66) < best_lead_err) best_lead_err = std::abs(lead - 0.66), best_lead = c;
+      const double err = std::abs(lead - analysis::paper::kHumanLeadFraction);
+      if (err < best_lead_err) best_lead_err = err, best_lead = c;
       const double perf = (same + one + oppo) / 3.0;
       if (perf > best_perf_v) best_perf_v = perf, best_perf = c;
     }
@@ -179,17 +195,21 @@ void add_sweep_command(CLI::App& app) {
     if (axes.size() == 2) {
       const auto plots = out / "plots";
       std::filesystem::create_directories(plots);
-      const std::vector<std::pair<std::string, std::string>> figures = {
-          {"hrp_performance", "/performance/HRP/ALL/mean"},
-          {"human_lead_fraction", "/dominance/human_lead_fraction"},
-          {"conflicts_won_by_robot", "/dominance/conflicts_won_by_robot_fraction"}};
+      // Name, the summary.json figure (for the data file's header), and the figure.
+      const std::vector<std::tuple<std::string, std::string, Figure>> figures = {
+          {"hrp_performance", "/performance/HRP/ALL/mean",
+           [](const analysis::RunSummary& s) { return s.performance_of(controllers::Condition::kHrp).all.mean; }},
+          {"human_lead_fraction", "/dominance/human_lead_fraction",
+           [](const analysis::RunSummary& s) { return s.dominance.human_lead_fraction; }},
+          {"conflicts_won_by_robot", "/dominance/conflicts_won_by_robot_fraction",
+           [](const analysis::RunSummary& s) { return s.dominance.conflicts_won_by_robot_fraction; }}};
       std::vector<std::pair<std::string, std::string>> scripts;
-      for (const auto& [name, pointer] : figures) {
+      for (const auto& [name, pointer, figure] : figures) {
         std::ostringstream d;
         d << "# " << axes[0].key << " index, " << axes[1].key << " index, " << pointer << "\n";
         for (size_t i = 0; i < axes[0].values.size(); ++i) {
           for (size_t k = 0; k < axes[1].values.size(); ++k)
-            d << i << ' ' << k << ' ' << num(fig(analysis::aggregate(results[i * axes[1].values.size() + k]), pointer)) << '\n';
+            d << i << ' ' << k << ' ' << num(mean_of(results[i * axes[1].values.size() + k], figure)) << '\n';
           d << '\n';
         }
         analysis::save(plots / (name + ".dat"), d.str());
@@ -205,7 +225,7 @@ void add_sweep_command(CLI::App& app) {
     }
     std::string md = "# dyadsim sweep: " + std::to_string(cells.size()) + " cells × " +
                      std::to_string(o->replications) + " replications\n\n" +
-                     "- Human-lead fraction closest to the paper's 66 %: **" + describe(best_lead) + "**\n" +
+                     "- Human-lead fraction closest to the paper's " + num(100 * analysis::paper::kHumanLeadFraction) + " %: **" + describe(best_lead) + "**\n" +
                      "- Highest mean HRP performance: **" + describe(best_perf) + "**\n\n" +
                      "Per cell figures and the power of each comparison (fraction of replications in which it\n"
                      "is reproduced at the protocol's sample size) are in sweep.csv.\n";

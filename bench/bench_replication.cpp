@@ -33,7 +33,7 @@ void BM_ReplicationAnalysis(benchmark::State& state) {
   for (auto _ : state) {
     std::vector<analysis::ChoiceRecord> records = e.records;
     const analysis::Analysis a = analysis::analyse(records, sc);
-    benchmark::DoNotOptimize(a.summary.size());
+    benchmark::DoNotOptimize(a.summary.t_tests.size());
   }
   state.counters["choices"] = static_cast<double>(e.records.size());
 }

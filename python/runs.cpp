@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "analysis/experiment.h"
+#include "analysis/summary_json.h"
 #include "python/bindings.h"
 #include "python/partner.h"
 #include "scenarios/agent_factory.h"
@@ -98,7 +99,7 @@ ReproduceResult reproduce(const Scenario& given, const py::object& jobs_arg, con
     run = analysis::reproduce(sc, scripted, jobs, fit, 0, own);
   }
   ReproduceResult r;
-  r.summary = json_value(run->analysis.summary);
+  r.summary = json_value(analysis::to_json(run->analysis.summary));
   r.choices = table_arrays(analysis::choices_table(run->experiment.records, run->analysis));
   std::ostringstream report;
   analysis::write_report_md(run->analysis.summary, run->findings, report);

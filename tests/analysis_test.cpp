@@ -12,6 +12,7 @@
 #include "analysis/predictors.h"
 #include "analysis/report.h"
 #include "analysis/summary.h"
+#include "analysis/summary_json.h"
 #include "scenarios/protocol.h"
 
 namespace dyadsim::analysis {
@@ -286,9 +287,9 @@ TEST(Experiment, SummaryHasEveryKeyAndCountsAndIsTheSameForAnyJobs) {
   write_choices_csv(one.records, a, ca);
   write_choices_csv(two.records, b, cb);
   EXPECT_EQ(ca.str(), cb.str());
-  EXPECT_EQ(a.summary.dump(), b.summary.dump());
+  EXPECT_EQ(to_json(a.summary).dump(), to_json(b.summary).dump());
 
-  const auto& s = a.summary;
+  const auto s = to_json(a.summary);
   // Recorded: 2 dyads × 2 trials × 3 choices × units (1 HFOP, 2 HRP, 2 ALONE) + 1 robot run.
   EXPECT_EQ(s["choices_recorded"]["HFOP"], 12);
   EXPECT_EQ(s["choices_recorded"]["HRP"], 24);
@@ -324,10 +325,10 @@ TEST(Experiment, SummaryHasEveryKeyAndCountsAndIsTheSameForAnyJobs) {
   EXPECT_EQ(s["performance"]["ALONE"]["SAME"]["n"], n);
   EXPECT_NEAR(s["performance"]["ALONE"]["SAME"]["mean"].get<double>(), sum / n, 1e-12);
 
-  const auto findings = check_findings(s);
+  const auto findings = check_findings(a.summary);
   EXPECT_EQ(findings.size(), 28u);
   std::ostringstream md;
-  write_report_md(s, findings, md);
+  write_report_md(a.summary, findings, md);
   EXPECT_THAT(md.str(), testing::HasSubstr("of the paper's 28 findings"));
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "analysis/experiment.h"
+#include "analysis/summary_json.h"
 #include "scenarios/agent_factory.h"
 #include "tests/scenario_fixture.h"
 
@@ -12,16 +13,19 @@ namespace {
 TEST(Batch, AggregateGivesEachFiguresDistributionAndEachFindingsFraction) {
   std::vector<ReplicationResult> reps(4);
   for (int i = 0; i < 4; ++i) {
-    reps[i].summary = {{"a", {{"b", i}}}, {"list", {1.0, 2.0 * i}}, {"text", "x"}};
+    reps[i].summary.rms_max_m = i;
+    reps[i].summary.first_crossing_vs_threshold = {{1.0, 2.0 * i, kNaN}};
+    reps[i].summary.t_tests = {{"x.y", "A", "B"}};
     reps[i].findings = {{"f", "S", "said", "p", "s", i % 2 == 0}};
   }
   const auto a = aggregate(reps);
   EXPECT_EQ(a["replications"], 4);
-  EXPECT_DOUBLE_EQ(a["figures"]["/a/b"]["mean"].get<double>(), 1.5);
-  EXPECT_DOUBLE_EQ(a["figures"]["/a/b"]["min"].get<double>(), 0.0);
-  EXPECT_DOUBLE_EQ(a["figures"]["/a/b"]["max"].get<double>(), 3.0);
-  EXPECT_EQ(a["figures"]["/list/1"]["n"], 4);
-  EXPECT_FALSE(a["figures"].contains("/text"));
+  EXPECT_DOUBLE_EQ(a["figures"]["/rms_max_m"]["mean"].get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(a["figures"]["/rms_max_m"]["min"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(a["figures"]["/rms_max_m"]["max"].get<double>(), 3.0);
+  EXPECT_EQ(a["figures"]["/first_crossing_vs_threshold/0/accuracy"]["n"], 4);
+  EXPECT_FALSE(a["figures"].contains("/first_crossing_vs_threshold/0/mean_time_s"));  // undefined in all
+  EXPECT_FALSE(a["figures"].contains("/t_tests/0/id"));                               // a label
   EXPECT_DOUBLE_EQ(a["findings"][0]["fraction_reproduced"].get<double>(), 0.5);
 }
 
@@ -31,9 +35,9 @@ TEST(Batch, ReplicationsDifferAndEachIsReproducible) {
   sc.protocol.robot_alone_trials = 1;
   const Reproduction r0 = reproduce(sc, false, 2, true, 0), r0b = reproduce(sc, false, 1, true, 0);
   const Reproduction r1 = reproduce(sc, false, 2, true, 1);
-  EXPECT_EQ(r0.analysis.summary.dump(), r0b.analysis.summary.dump());
-  EXPECT_NE(r0.analysis.summary.dump(), r1.analysis.summary.dump());
-  EXPECT_EQ(r1.analysis.summary["replication"], 1);
+  EXPECT_EQ(to_json(r0.analysis.summary).dump(), to_json(r0b.analysis.summary).dump());
+  EXPECT_NE(to_json(r0.analysis.summary).dump(), to_json(r1.analysis.summary).dump());
+  EXPECT_EQ(r1.analysis.summary.run->replication, 1);
 }
 
 TEST(Batch, ReusedHumanTrialsGiveTheSameResultAsRecomputingForRobotKeys) {
@@ -46,7 +50,7 @@ TEST(Batch, ReusedHumanTrialsGiveTheSameResultAsRecomputingForRobotKeys) {
   const HumanPhase shared = human_phase(base, false, 2, true, 3);
   const Reproduction reused = complete(shared, cell, 2);
   const Reproduction fresh = reproduce(cell, false, 2, true, 3);
-  EXPECT_EQ(reused.analysis.summary.dump(), fresh.analysis.summary.dump());
+  EXPECT_EQ(to_json(reused.analysis.summary).dump(), to_json(fresh.analysis.summary).dump());
   EXPECT_EQ(scenarios::to_yaml(reused.scenario), scenarios::to_yaml(fresh.scenario));
 }
 
@@ -62,8 +66,8 @@ TEST(Batch, SkippingTheTrainingTrialsChangesNoResult) {
   std::erase_if(everything.records, [](const ChoiceRecord& r) { return r.training; });
   ASSERT_FALSE(skipped.records.empty());
   const Analysis a = analyse(everything.records, skip), b = analyse(skipped.records, skip);
-  EXPECT_EQ(a.summary.dump(), b.summary.dump());
-  EXPECT_EQ(b.summary["choices_recorded"]["HFOP"], 2 * 3);  // the protocol's count, training included
+  EXPECT_EQ(to_json(a.summary).dump(), to_json(b.summary).dump());
+  EXPECT_EQ(b.summary.choices_recorded.hfop, 2 * 3);  // the protocol's count, training included
 }
 
 }  // namespace

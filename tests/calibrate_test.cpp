@@ -48,16 +48,48 @@ TEST(Calibration, BadTargetsFilesAreRejectedByKey) {
   EXPECT_THAT(load_error("targets: []\nparameters: []\n"), testing::HasSubstr("at least one target"));
   EXPECT_THAT(load_error(ok_target + "parameters: [{key: humans.start_mean.mean, step: 0.1}]\nreplications: 0\n"),
               testing::HasSubstr("replications = 0"));
-  EXPECT_THAT(load_error("targets: [{summary: /t_tests/1/t, value: 4, at_least: 4}]\n"
+  EXPECT_THAT(load_error("targets: [{test: tableII.HFOP.SAME-OPPO, value: 4, at_least: 4}]\n"
                          "parameters: [{key: humans.start_mean.mean, step: 0.1}]\n"),
-              testing::HasSubstr("targets[/t_tests/1/t]: needs exactly one of value, at_least, at_most"));
+              testing::HasSubstr("targets[tableII.HFOP.SAME-OPPO/t]: needs exactly one of value, at_least, at_most"));
+}
+
+// A target names a test by id, never by its place in summary.json's t_tests.
+TEST(Calibration, TargetsNameTestsByIdNotByIndex) {
+  const std::string params = "parameters: [{key: humans.start_mean.mean, step: 0.1}]\n";
+  EXPECT_THAT(load_error("targets: [{summary: /t_tests/9/t, at_least: 4}]\n" + params),
+              testing::HasSubstr("targets[].summary = '/t_tests/9/t': an array index"));
+  EXPECT_THAT(load_error("targets: [{test: tableII.HFOP.SAME-OPO, at_least: 4}]\n" + params),
+              testing::HasSubstr("targets[].test = 'tableII.HFOP.SAME-OPO': unknown test id (known: tableII.HFOP.SAME-ONE,"));
+  EXPECT_THAT(load_error("targets: [{test: tableII.HFOP.SAME-OPPO, stat: q, at_least: 4}]\n" + params),
+              testing::HasSubstr("targets[tableII.HFOP.SAME-OPPO].stat = 'q': expected mean_a"));
+  EXPECT_THAT(load_error("targets: [{test: tableII.HFOP.SAME-OPPO, summary: /rms_max_m, at_least: 4}]\n" + params),
+              testing::HasSubstr("needs exactly one of test, summary"));
+  EXPECT_THAT(load_error("targets: [{summary: /predictors/1C/no_such_figure, value: 1}]\n" + params),
+              testing::HasSubstr("targets[].summary = '/predictors/1C/no_such_figure': no such figure in summary.json"));
+  // Every shipped target names a known figure (the loader checks), and none an index.
+  const CalibrationSpec shipped = load_calibration_spec(DYADSIM_SOURCE_DIR "/scenarios/calibration/targets.yaml");
+  int by_id = 0;
+  for (const CalibrationTarget& t : shipped.targets) by_id += !t.test.empty();
+  EXPECT_EQ(by_id, 7);
+
+  // By id, a target reads that test's statistic in an analysis.
+  const scenarios::Scenario sc = test::short_scenario();
+  Experiment e = run_experiment(sc, scenarios::make_agents(sc), 2, 0, {controllers::Condition::kHfop});
+  const RunSummary s = analyse(e.records, sc).summary;
+  CalibrationTarget t;
+  t.test = "tableII.HFOP.SAME-OPPO";
+  EXPECT_EQ(t.read(s), s.test("tableII.HFOP.SAME-OPPO")->t);
+  t.stat = "p_welch";
+  EXPECT_EQ(t.read(s), s.test("tableII.HFOP.SAME-OPPO")->p_welch);
+  EXPECT_EQ(t.figure(), "tableII.HFOP.SAME-OPPO/p_welch");
 }
 
 TEST(Calibration, AOneSidedTargetCostsNothingBeyondItsBound) {
   const std::string params = "parameters: [{key: humans.start_mean.mean, step: 0.1}]\n";
   const CalibrationSpec s = load_calibration_spec(write_temp(
-      "dyadsim_cal_bounds.yaml", "targets: [{summary: /a, at_least: 4, scale: 2}, {summary: /b, at_most: -4, scale: 2},"
-                                 " {summary: /c, value: 4, scale: 2}]\n" + params));
+      "dyadsim_cal_bounds.yaml", "targets: [{test: tableII.HFOP.SAME-OPPO, at_least: 4, scale: 2},"
+                                 " {test: starts.HFOP.leader-follower, at_most: -4, scale: 2},"
+                                 " {summary: /rms_max_m, value: 4, scale: 2}]\n" + params));
   ASSERT_EQ(s.targets.size(), 3u);
   const CalibrationTarget &at_least = s.targets[0], &at_most = s.targets[1], &value = s.targets[2];
   EXPECT_EQ(at_least.deviation(9.0), 0.0);
@@ -115,7 +147,7 @@ TEST(Calibration, ATargetIsTheMeanOverTheReplications) {
   double sum = 0.0;
   for (int r = 0; r < 2; ++r) {
     Experiment e = run_experiment(sc, scenarios::make_agents(sc), 2, r, spec.conditions);
-    sum += analyse(e.records, sc).summary.at("predictors").at("1C").at("mean_time_s").get<double>();
+    sum += analyse(e.records, sc).summary.first_crossing.mean_time_s;
   }
   const CalibrationResult c = calibrate(sc, spec, 2);
   ASSERT_EQ(c.steps.size(), 1u);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "analysis/experiment.h"
+#include "analysis/summary_json.h"
 #include "analysis/stats.h"
 #include "sim/random.h"
 #include "tests/scenario_fixture.h"
@@ -25,11 +26,12 @@ std::vector<json> sample(int n, double mean, double sd, std::uint32_t index) {
 TEST(Regress, FigureTableHoldsEveryNumberBooleanAndFindingOfEachReplication) {
   scenarios::Scenario sc = test::short_scenario();
   sc.protocol.dyads = 1;
-  const auto s0 = reproduce(sc, false, 2, true, 0).analysis.summary, s1 = reproduce(sc, false, 2, true, 1).analysis.summary;
+  const auto s0 = to_json(reproduce(sc, false, 2, true, 0).analysis.summary),
+             s1 = to_json(reproduce(sc, false, 2, true, 1).analysis.summary);
   const FigureTable t = figure_table({s0, s1});
   ASSERT_TRUE(t.count("/predictors/1C/accuracy"));
   EXPECT_EQ(t.at("/predictors/1C/accuracy")[1], s1["predictors"]["1C"]["accuracy"]);
-  EXPECT_TRUE(t.count("/findings/table1.1C-90"));
+  EXPECT_TRUE(t.count("/findings/tableI.1C.over90"));
   EXPECT_FALSE(t.count("/agents"));  // a label, not a figure
   for (const auto& [k, v] : t) EXPECT_EQ(v.size(), 2u) << k;
   // The baseline file reads back to the same table.

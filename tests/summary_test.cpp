@@ -5,10 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "analysis/stats.h"
+#include "analysis/summary_json.h"
 #include "scenarios/scenario.h"
 
 namespace dyadsim::analysis {
@@ -71,7 +74,7 @@ TEST(Summary, FiguresOfHandBuiltRecordsAreTheirCounts) {
   const scenarios::Scenario sc;  // predictor_time 0.9 s, training excluded
   std::vector<ChoiceRecord> v = records();
   const Analysis a = analyse(v, sc);
-  const auto& s = a.summary;
+  const auto s = to_json(a.summary);
 
   EXPECT_EQ(s["choices_analysed"], 13);  // the training choice is not analysed
   EXPECT_EQ(a.rms_max, 0.010);           // ... nor is its error the largest
@@ -107,6 +110,63 @@ TEST(Summary, FiguresOfHandBuiltRecordsAreTheirCounts) {
   EXPECT_EQ(d["p"].get<double>(), binomial_test(4, 6, 0.5).p);
   EXPECT_EQ(d["conflicts"], 3);
   EXPECT_DOUBLE_EQ(d["conflicts_won_by_robot_fraction"].get<double>(), 2.0 / 3.0);
+
+  // The typed members are the file's figures.
+  EXPECT_EQ(a.summary.completed_at_predictor_time_fraction, 0.25);
+  EXPECT_EQ(a.summary.performance_of(Condition::kHrp).all.n, 7);
+  EXPECT_EQ(a.summary.test("starts.HRP.leader-follower")->p, paired_t_test(lead, follow).p);
+}
+
+// The test ids, in summary.json's order: a calibration target or a finding names one of
+// them, so a change here is deliberate (and scenarios/calibration/targets.yaml follows).
+TEST(Summary, TestIdsAreUniqueAndStable) {
+  const std::vector<std::string> expected = {
+      "tableII.HFOP.SAME-ONE",    "tableII.HFOP.SAME-OPPO",   "tableII.HFOP.ONE-OPPO",    "tableII.HRP.SAME-ONE",
+      "tableII.HRP.SAME-OPPO",    "tableII.HRP.ONE-OPPO",     "tableII.ALONE.SAME-ONE",   "tableII.ALONE.SAME-OPPO",
+      "tableII.ALONE.ONE-OPPO",   "tableIII.SAME.ALONE-HFOP", "tableIII.SAME.HRP-HFOP",   "tableIII.SAME.ALONE-HRP",
+      "tableIII.ONE.ALONE-HFOP",  "tableIII.ONE.HRP-HFOP",    "tableIII.ONE.ALONE-HRP",   "tableIII.OPPO.ALONE-HFOP",
+      "tableIII.OPPO.HRP-HFOP",   "tableIII.OPPO.ALONE-HRP",  "robot_alone.HFOP",         "robot_alone.ALONE",
+      "starts.HFOP.leader-follower", "starts.HRP.leader-follower"};
+  EXPECT_EQ(test_ids(), expected);
+  std::vector<std::string> sorted = test_ids();
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
+
+  // An analysis carries them, each test its own cells.
+  std::vector<ChoiceRecord> v = records();
+  const RunSummary s = analyse(v, scenarios::Scenario{}).summary;
+  std::vector<std::string> made;
+  for (const TestResult& t : s.t_tests) made.push_back(t.id);
+  for (const TestResult& t : s.start_times) made.push_back(t.id);
+  EXPECT_EQ(made, expected);
+  EXPECT_EQ(s.test("tableIII.ONE.HRP-HFOP")->a, "HRP/ONE");
+  EXPECT_EQ(s.test("tableIII.ONE.HRP-HFOP")->b, "HFOP/ONE");
+  EXPECT_EQ(s.test("robot_alone.ALONE")->a, "ROBOT_ALONE");
+  EXPECT_EQ(s.test("no.such.test"), nullptr);
+}
+
+// One serialisation: reading summary.json back gives the same file, NaN figures included.
+TEST(Summary, JsonRoundTripsExactly) {
+  std::vector<ChoiceRecord> v = records();
+  RunSummary s = analyse(v, scenarios::Scenario{}).summary;
+  const std::string once = to_json(s).dump(2);
+  EXPECT_NE(once.find("null"), std::string::npos) << "the hand-built records leave some figures undefined";
+  EXPECT_EQ(to_json(to_summary(nlohmann::ordered_json::parse(once))).dump(2), once);
+  s.run = RunInfo{{{"d0_HFOP", 3.25, "blew up"}}, "model", 4, RobotFit{}};
+  s.run->robot_fit->body_stiffness_N_m = 123.5;
+  const std::string with_run = to_json(s).dump(2);
+  EXPECT_EQ(to_json(to_summary(nlohmann::ordered_json::parse(with_run))).dump(2), with_run);
+  s.run->robot_fit.reset();
+  EXPECT_EQ(to_json(s)["robot_fit"], nullptr);
+  // A missing key is named.
+  auto j = nlohmann::ordered_json::parse(once);
+  j["dominance"].erase("conflicts");
+  try {
+    (void)to_summary(j);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "summary.json: missing key /dominance/conflicts");
+  }
 }
 
 }  // namespace

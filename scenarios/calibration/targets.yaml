@@ -1,6 +1,8 @@
 # Calibration targets for the synthetic human population (dyadsim calibrate).
-# Each target is a figure of summary.json (a JSON pointer) with the paper's value (or a
-# bound: at_least, at_most); a deviation of one `scale` costs 1 (times `weight`). The
+# Each target is a figure of summary.json with the paper's value (or a bound: at_least,
+# at_most); a deviation of one `scale` costs 1 (times `weight`). A figure is a test by its
+# id (`test:`, with `stat:`, default t; ids in analysis/summary.h) or a JSON pointer
+# outside summary.json's arrays (`summary:`). The
 # parameters are scenario keys with the first step of the search. Only HFOP and ALONE
 # trials run: the human-human findings.
 targets:
@@ -15,19 +17,19 @@ targets:
   - {summary: /predictors/XM/accuracy, value: 0.7409, scale: 0.08, weight: 0.5}
   - {summary: /predictors/SRMS/accuracy, value: 0.5343, scale: 0.08, weight: 0.5}
   # Tables II and III and the start times give significance marks, not values: the targets
-  # are Student's t statistics (summary.json /t_tests, in the order of summary.cpp), bounds
+  # are Student's t statistics (the tests' `t`, by id), bounds
   # a little beyond the paper's significance with this protocol's sample sizes (one seed's
   # t varies by about ±1). HFOP has about 37 choices per decision type (df ≈ 72): p < 0.005
   # needs |t| > 2.9, so the bound is 4. ALONE vs HFOP (df ≈ 110) and the paired start
   # times (≈ 110 pairs): p < 0.001 needs |t| > 3.4, so the bound is 4.5. A finding beyond
   # its bound costs nothing. "No difference" findings target t = 0.
-  - {summary: /t_tests/0/t, value: 0.0, scale: 1.5, weight: 0.5}      # HFOP SAME ~ ONE
-  - {summary: /t_tests/1/t, at_least: 4.0, scale: 1.5}                # HFOP SAME > OPPO **
-  - {summary: /t_tests/2/t, at_least: 4.0, scale: 1.5}                # HFOP ONE > OPPO **
-  - {summary: /t_tests/9/t, at_least: 4.5, scale: 1.5}                # SAME: ALONE > HFOP **
-  - {summary: /t_tests/12/t, at_least: 4.5, scale: 1.5}               # ONE: ALONE > HFOP **
-  - {summary: /t_tests/15/t, at_least: 4.5, scale: 1.5}               # OPPO: ALONE > HFOP **
-  - {summary: /start_times/HFOP/t, at_most: -4.5, scale: 1.5}         # leader < follower
+  - {test: tableII.HFOP.SAME-ONE, value: 0.0, scale: 1.5, weight: 0.5} # HFOP SAME ~ ONE
+  - {test: tableII.HFOP.SAME-OPPO, at_least: 4.0, scale: 1.5}      # HFOP SAME > OPPO **
+  - {test: tableII.HFOP.ONE-OPPO, at_least: 4.0, scale: 1.5}       # HFOP ONE > OPPO **
+  - {test: tableIII.SAME.ALONE-HFOP, at_least: 4.5, scale: 1.5}    # SAME: ALONE > HFOP **
+  - {test: tableIII.ONE.ALONE-HFOP, at_least: 4.5, scale: 1.5}     # ONE: ALONE > HFOP **
+  - {test: tableIII.OPPO.ALONE-HFOP, at_least: 4.5, scale: 1.5}    # OPPO: ALONE > HFOP **
+  - {test: starts.HFOP.leader-follower, at_most: -4.5, scale: 1.5} # leader < follower
 parameters:
   - {key: humans.start_mean.mean, step: 0.08}
   - {key: humans.movement_time.mean, step: 0.08}
