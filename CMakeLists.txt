@@ -1,6 +1,7 @@
 # dyadsim: a physics-simulation testbed for haptic co-manipulation (Roche & Saint-Bauzel).
 # One library target per folder; links point one way:
-#   sim <- controllers <- agents <- scenarios <- analysis ; render reads logs ; apps and python on top.
+#   sim <- controllers <- agents <- scenarios <- analysis <- experiment ; render reads logs ;
+#   apps and python on top.
 cmake_minimum_required(VERSION 3.22)
 project(dyadsim VERSION 0.1.0 LANGUAGES CXX)
 
@@ -57,6 +58,7 @@ add_subdirectory(controllers)
 add_subdirectory(agents)
 add_subdirectory(scenarios)
 add_subdirectory(analysis)
+add_subdirectory(experiment)
 add_subdirectory(render)
 add_subdirectory(apps)
 if(DYADSIM_WITH_PYTHON)

@@ -1,4 +1,6 @@
-# analysis: from trial logs to the paper's tables. Reads logs, never runs simulations.
+# analysis: from recorded choices to the paper's tables (records -> RunSummary -> report).
+# It runs no trial of the protocol (experiment/ does); the one simulation left here is the
+# robot fit's short BODY run (robot_fit.cpp, robot_body_rms).
 find_package(Boost REQUIRED)
 add_library(dyadsim_analysis
   stats.cpp
@@ -8,11 +10,7 @@ add_library(dyadsim_analysis
   summary_json.cpp
   report.cpp
   plots.cpp
-  experiment.cpp
   robot_fit.cpp
-  calibrate.cpp
-  batch.cpp
   regress.cpp
 )
-find_package(yaml-cpp REQUIRED)
-target_link_libraries(dyadsim_analysis PUBLIC dyadsim_scenarios nlohmann_json::nlohmann_json PRIVATE Boost::headers yaml-cpp)
+target_link_libraries(dyadsim_analysis PUBLIC dyadsim_scenarios nlohmann_json::nlohmann_json PRIVATE Boost::headers)

@@ -20,7 +20,7 @@ add_executable(dyadsim
 )
 target_include_directories(dyadsim PRIVATE ${PROJECT_SOURCE_DIR})
 find_package(ZLIB REQUIRED)  # CRC-32 of the output manifests (apps/output_set.h)
-target_link_libraries(dyadsim PRIVATE dyadsim_analysis dyadsim_render CLI11::CLI11 nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_link_libraries(dyadsim PRIVATE dyadsim_experiment dyadsim_render CLI11::CLI11 nlohmann_json::nlohmann_json ZLIB::ZLIB)
 if(DYADSIM_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
   target_compile_definitions(dyadsim PRIVATE DYADSIM_WITH_MPI)

@@ -15,7 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "analysis/experiment.h"
+#include "experiment/experiment.h"
 #include "analysis/summary_json.h"
 #include "apps/atomic_file.h"
 #include "apps/json_file.h"
@@ -35,17 +35,18 @@ double now_s() {
 
 // An error names its replication: the others are recorded, and a rerun retries this one.
 // Diverged trials stop the batch (exit code 3) unless it is asked to keep going.
-analysis::Reproduction reproduce_replication(const scenarios::Scenario& sc, const BatchSpec& spec, int r, int jobs) {
+experiment::Reproduction reproduce_replication(const scenarios::Scenario& sc, const BatchSpec& spec, int r, int jobs) {
   const std::string which = "replication " + std::to_string(r) + ": ";
   try {
-    analysis::Reproduction run = analysis::reproduce(sc, spec.scripted, jobs, spec.robot_fit, r);
+    experiment::Reproduction run = experiment::reproduce(
+        sc, {.agents = spec.scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel, .jobs = jobs, .fit_robot = spec.robot_fit, .replication = r});
     if (!run.experiment.diverged.empty() && !spec.keep_going)
-      throw analysis::DivergedError(
-          analysis::describe_diverged(run.experiment.diverged) + " (--keep-going goes on past them)",
+      throw experiment::DivergedError(
+          experiment::describe_diverged(run.experiment.diverged) + " (--keep-going goes on past them)",
           run.experiment.diverged);
     return run;
-  } catch (const analysis::DivergedError& e) {
-    throw analysis::DivergedError(which + e.what(), e.trials);
+  } catch (const experiment::DivergedError& e) {
+    throw experiment::DivergedError(which + e.what(), e.trials);
   } catch (const std::exception& e) {
     throw std::runtime_error(which + e.what());
   }
@@ -192,9 +193,9 @@ std::string run_replication(const std::filesystem::path& dir, const scenarios::S
   const auto final_dir = replication_dir(dir, r);
   std::filesystem::remove_all(final_dir);  // not finished (checked by the caller): redone
   OutputSet rep(final_dir, "replication", "", SetKind::kReplication);
-  const analysis::Reproduction run = reproduce_replication(sc, spec, r, jobs);
+  const experiment::Reproduction run = reproduce_replication(sc, spec, r, jobs);
   if (!run.experiment.diverged.empty())
-    std::cerr << "dyadsim batch: replication " << r << ": " << analysis::describe_diverged(run.experiment.diverged)
+    std::cerr << "dyadsim batch: replication " << r << ": " << experiment::describe_diverged(run.experiment.diverged)
               << " (listed in its summary.json)\n";
   const std::string summary = analysis::to_json(run.analysis.summary).dump(2) + '\n';
   write_file_atomic(rep / "choices.csv",
@@ -205,19 +206,19 @@ std::string run_replication(const std::filesystem::path& dir, const scenarios::S
   return summary;
 }
 
-analysis::ReplicationResult parse_replication(const std::string& summary_text) {
-  analysis::ReplicationResult rep;
+experiment::ReplicationResult parse_replication(const std::string& summary_text) {
+  experiment::ReplicationResult rep;
   rep.summary = analysis::to_summary(parse_json(summary_text, "a replication's summary.json"));
   rep.findings = analysis::check_findings(rep.summary);
   return rep;
 }
 
-void write_batch_aggregate(const std::filesystem::path& dir, const std::vector<analysis::ReplicationResult>& reps) {
-  const ordered_json agg = analysis::aggregate(reps);
+void write_batch_aggregate(const std::filesystem::path& dir, const std::vector<experiment::ReplicationResult>& reps) {
+  const ordered_json agg = experiment::aggregate(reps);
   fault_point("batch", "aggregate");
   write_file_atomic(dir / "aggregate.json", [&](std::ostream& os) { os << agg.dump(2) << '\n'; });
-  write_file_atomic(dir / "aggregate.md", [&](std::ostream& os) { analysis::write_aggregate_md(agg, os); });
-  analysis::write_aggregate_md(agg, std::cout);
+  write_file_atomic(dir / "aggregate.md", [&](std::ostream& os) { experiment::write_aggregate_md(agg, os); });
+  experiment::write_aggregate_md(agg, std::cout);
 }
 
 Progress::Progress(std::string what, int total)

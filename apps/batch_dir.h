@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/batch.h"
+#include "experiment/batch.h"
 #include "scenarios/scenario.h"
 
 namespace dyadsim::apps {
@@ -79,7 +79,7 @@ std::optional<std::string> finished_replication(const std::filesystem::path& dir
 
 // Runs replication r and records it in DIR/rep_NNNN (an OutputSet: written aside with its
 // manifest, and renamed: a kill leaves nothing under the final name). Returns its
-// summary.json text. A replication whose trials diverged throws analysis::DivergedError
+// summary.json text. A replication whose trials diverged throws experiment::DivergedError
 // naming them, unless spec.keep_going.
 std::string run_replication(const std::filesystem::path& dir, const scenarios::Scenario& sc, const BatchSpec& spec,
                             int r, int jobs);
@@ -89,10 +89,10 @@ std::string replication_summary(const scenarios::Scenario& sc, const BatchSpec& 
 
 // A finished replication's result from its summary.json text. Every path (fresh, resumed,
 // gathered over MPI, merged) goes through this text, so they aggregate identically.
-analysis::ReplicationResult parse_replication(const std::string& summary_text);
+experiment::ReplicationResult parse_replication(const std::string& summary_text);
 
 // Writes DIR/aggregate.json and DIR/aggregate.md, and prints the .md.
-void write_batch_aggregate(const std::filesystem::path& dir, const std::vector<analysis::ReplicationResult>& reps);
+void write_batch_aggregate(const std::filesystem::path& dir, const std::vector<experiment::ReplicationResult>& reps);
 
 // Progress on stderr: one line rewritten in place on a terminal (done/total, rate, ETA),
 // a plain line per replication otherwise. Thread-safe.

@@ -78,7 +78,7 @@ void run_batch(const Options& o, const MpiWorld* mpi) {
     for (const std::string& part : parts)
       for (const auto& e : parse_json(part, "an MPI rank's results")) by_r[e[0].get<int>()] = e[1].get<std::string>();
   }
-  std::vector<analysis::ReplicationResult> reps;
+  std::vector<experiment::ReplicationResult> reps;
   std::string diverged;  // replications recorded with diverged trials (by an earlier --keep-going run)
   for (const auto& [r, text] : by_r) {
     reps.push_back(parse_replication(text));
@@ -86,7 +86,7 @@ void run_batch(const Options& o, const MpiWorld* mpi) {
       diverged += (diverged.empty() ? "" : ", ") + replication_dir("", r).string();
   }
   if (!diverged.empty() && !spec.keep_going)
-    throw analysis::DivergedError("trials diverged in " + diverged +
+    throw experiment::DivergedError("trials diverged in " + diverged +
                                       " (recorded by a --keep-going run): rerun with --keep-going to aggregate them",
                                   {});
   write_batch_aggregate(o.out, reps);

@@ -2,7 +2,7 @@
 #include <charconv>
 #include <iostream>
 
-#include "analysis/calibrate.h"
+#include "experiment/calibrate.h"
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
 #include "apps/output_set.h"
@@ -34,7 +34,7 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->callback([o] {
     const scenarios::Scenario start = o->scenario.resolve();
-    analysis::CalibrationSpec spec = analysis::load_calibration_spec(o->targets);
+    experiment::CalibrationSpec spec = experiment::load_calibration_spec(o->targets);
     if (o->evaluations) spec.evaluations = *o->evaluations;
     if (o->replications) spec.replications = *o->replications;
     OutputSet out(o->out, "calibrate", scenarios::to_yaml(start) + "\n--targets " + o->targets.string());
@@ -50,8 +50,8 @@ void add_calibrate_command(CLI::App& app) {
       char buf[32];
       log.write(buf, std::to_chars(buf, buf + sizeof buf, v).ptr - buf);
     };
-    const analysis::CalibrationResult r =
-        analysis::calibrate(start, spec, o->jobs, [&](const analysis::CalibrationStep& s) {
+    const experiment::CalibrationResult r =
+        experiment::calibrate(start, spec, o->jobs, [&](const experiment::CalibrationStep& s) {
           log << s.evaluation << ',' << (s.accepted ? 1 : 0) << ',';
           num(s.loss);
           for (double v : s.values) log << ',', num(v);

@@ -72,7 +72,7 @@ void add_merge_command(CLI::App& app) {
     OutputSet merged(o->out, "merge", "", SetKind::kBatchFolder);
     const BatchLock lock(merged.dir(), "merge");  // its batch.lock, as a batch folder has
     prepare_batch_dir(merged.dir(), sc, spec, Shard{});
-    std::vector<analysis::ReplicationResult> reps;
+    std::vector<experiment::ReplicationResult> reps;
     for (int r = 0; r < spec.replications; ++r) {
       const ShardDir& sd = by_index.at(r % of);
       const std::string rerun = ": rerun its dyadsim batch --shard " + std::to_string(sd.shard.index) + "/" +

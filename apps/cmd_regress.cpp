@@ -91,9 +91,9 @@ void add_regress_command(CLI::App& app) {
         try {
           return run_replications(rs, o->jobs, progress,
                                   [&](int r, int trial_jobs) { return replication_summary(sc, spec, r, trial_jobs); });
-        } catch (const analysis::DivergedError& e) {
+        } catch (const experiment::DivergedError& e) {
           if (!o->update) throw;
-          throw analysis::DivergedError(std::string(e.what()) + "; no baseline written from diverged trials", e.trials);
+          throw experiment::DivergedError(std::string(e.what()) + "; no baseline written from diverged trials", e.trials);
         }
       });
     }

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <iostream>
 
-#include "analysis/experiment.h"
+#include "experiment/experiment.h"
 #include "analysis/plots.h"
 #include "analysis/report.h"
 #include "analysis/summary_json.h"
@@ -41,10 +41,13 @@ void add_reproduce_command(CLI::App& app) {
     OutputSet out(o->out, "reproduce", scenarios::to_yaml(requested));
 
     const auto start = std::chrono::steady_clock::now();
-    const analysis::Reproduction r = exit_3_on_divergence(
-        "reproduce", [&] { return analysis::reproduce(requested, o->scripted, o->jobs, !o->no_fit); });
+    const experiment::Reproduction r = exit_3_on_divergence(
+        "reproduce", [&] { return experiment::reproduce(requested, {.agents = o->scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel,
+                                                     .jobs = o->jobs,
+                                                     .fit_robot = !o->no_fit});
+        });
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const analysis::Experiment& e = r.experiment;
+    const experiment::Experiment& e = r.experiment;
     const analysis::Analysis& a = r.analysis;
     const auto& findings = r.findings;
     std::cerr << "dyadsim reproduce: " << e.trials << " trials simulated, " << e.records.size() << " choices in " << seconds
@@ -62,7 +65,7 @@ void add_reproduce_command(CLI::App& app) {
     out.commit();
     analysis::write_report_md(a.summary, findings, std::cout);
     if (!e.diverged.empty()) {
-      std::cerr << "dyadsim reproduce: " << analysis::describe_diverged(e.diverged) << " (listed in summary.json)\n";
+      std::cerr << "dyadsim reproduce: " << experiment::describe_diverged(e.diverged) << " (listed in summary.json)\n";
       throw CLI::RuntimeError(3);
     }
   });

@@ -7,17 +7,17 @@
 #include <iostream>
 #include <string_view>
 
-#include "analysis/experiment.h"
+#include "experiment/experiment.h"
 
 namespace dyadsim::apps {
 
-// Runs f; a divergence that stopped the run (analysis::DivergedError) is printed as
+// Runs f; a divergence that stopped the run (experiment::DivergedError) is printed as
 // "dyadsim COMMAND: ..." and becomes exit code 3.
 template <class F>
 auto exit_3_on_divergence(std::string_view command, F&& f) {
   try {
     return f();
-  } catch (const analysis::DivergedError& e) {
+  } catch (const experiment::DivergedError& e) {
     std::cerr << "dyadsim " << command << ": " << e.what() << '\n';
     throw CLI::RuntimeError(3);
   }

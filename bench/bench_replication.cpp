@@ -3,7 +3,7 @@
 // (predictors' grid search, performance, t-tests, dominance, findings) in the same run.
 #include <benchmark/benchmark.h>
 
-#include "analysis/experiment.h"
+#include "experiment/experiment.h"
 #include "scenarios/agent_factory.h"
 
 namespace {
@@ -15,7 +15,7 @@ void BM_ReplicationTrials(benchmark::State& state) {
   const auto agents = scenarios::make_agents(sc, scenarios::AgentKind::kModel);
   int trials = 0;
   for (auto _ : state) {
-    const analysis::Experiment e = analysis::run_experiment(sc, agents, 1);
+    const experiment::Experiment e = experiment::run_experiment(sc, agents, 1);
     trials = e.trials;
     benchmark::DoNotOptimize(e.records.data());
   }
@@ -28,8 +28,8 @@ void BM_ReplicationTrials(benchmark::State& state) {
 
 void BM_ReplicationAnalysis(benchmark::State& state) {
   const scenarios::Scenario sc;
-  const analysis::Experiment e =
-      analysis::run_experiment(sc, scenarios::make_agents(sc, scenarios::AgentKind::kModel), 2);
+  const experiment::Experiment e =
+      experiment::run_experiment(sc, scenarios::make_agents(sc, scenarios::AgentKind::kModel), 2);
   for (auto _ : state) {
     std::vector<analysis::ChoiceRecord> records = e.records;
     const analysis::Analysis a = analysis::analyse(records, sc);

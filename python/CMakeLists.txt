@@ -12,7 +12,7 @@ set_target_properties(dyadsim_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python
   CXX_VISIBILITY_PRESET hidden)
 target_include_directories(dyadsim_python PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(dyadsim_python PRIVATE dyadsim_analysis nlohmann_json::nlohmann_json)
+target_link_libraries(dyadsim_python PRIVATE dyadsim_experiment nlohmann_json::nlohmann_json)
 
 # Where Debian's python3 finds modules under the install prefix (/usr/local/lib/python3.11/dist-packages).
 set(DYADSIM_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"

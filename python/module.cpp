@@ -1,7 +1,7 @@
 // The dyadsim module: scenarios, trials and reproduce from Python (docs/python.md).
 #include <pybind11/numpy.h>
 
-#include "analysis/experiment.h"
+#include "experiment/experiment.h"
 #include "python/bindings.h"
 #include "scenarios/scenario.h"
 
@@ -63,7 +63,7 @@ PYBIND11_MODULE(dyadsim, m) {
   // A bad key or value: a ValueError whose message is the command line's.
   py::register_exception<dyadsim::scenarios::ScenarioError>(m, "ScenarioError", PyExc_ValueError);
   // Trials diverged so that the run could not go on (the command line's exit code 3).
-  py::register_exception<dyadsim::analysis::DivergedError>(m, "DivergedError", PyExc_RuntimeError);
+  py::register_exception<dyadsim::experiment::DivergedError>(m, "DivergedError", PyExc_RuntimeError);
   dyadsim::python::bind_scenario(m);
   dyadsim::python::bind_partner(m);
   dyadsim::python::bind_runs(m);

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <thread>
 
-#include "analysis/experiment.h"
+#include "experiment/experiment.h"
 #include "analysis/summary_json.h"
 #include "python/bindings.h"
 #include "python/partner.h"
@@ -93,10 +93,11 @@ ReproduceResult reproduce(const Scenario& given, const py::object& jobs_arg, con
   if (fit && !partner.is_none())
     throw py::value_error("fit_robot: fits the paper's robot, which partner= replaces; leave it at None or False");
   const scenarios::PartnerFactory own = partner.is_none() ? scenarios::PartnerFactory{} : partner_factory(partner);
-  std::optional<analysis::Reproduction> run;
+  std::optional<experiment::Reproduction> run;
   {
     py::gil_scoped_release release;
-    run = analysis::reproduce(sc, scripted, jobs, fit, 0, own);
+    run = experiment::reproduce(
+        sc, {.agents = scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel, .jobs = jobs, .fit_robot = fit, .partner = own});
   }
   ReproduceResult r;
   r.summary = json_value(analysis::to_json(run->analysis.summary));

@@ -26,11 +26,12 @@ add_executable(dyadsim_tests
   render_test.cpp
   calibrate_test.cpp
   batch_test.cpp
+  sweep_test.cpp
   regress_test.cpp
 )
 target_include_directories(dyadsim_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dyadsim_tests PRIVATE DYADSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(dyadsim_tests PRIVATE dyadsim_analysis dyadsim_render GTest::gtest_main GTest::gmock)
+target_link_libraries(dyadsim_tests PRIVATE dyadsim_experiment dyadsim_render GTest::gtest_main GTest::gmock)
 gtest_discover_tests(dyadsim_tests DISCOVERY_TIMEOUT 60)
 
 # The command line's batch paths, end to end (tests/cli/batch_paths.sh).
@@ -72,3 +73,6 @@ if(DYADSIM_WITH_PYTHON)
                    --scenario ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/python-demo)
   set_tests_properties(python.example PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# The folders include one way (tests/cli/layers.sh): the order the library targets link in.
+add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/layers.sh ${PROJECT_SOURCE_DIR})

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "analysis/experiment.h"
+#include "experiment/experiment.h"
 #include "analysis/extract.h"
 #include "analysis/predictors.h"
 #include "analysis/report.h"
@@ -17,6 +17,9 @@
 
 namespace dyadsim::analysis {
 namespace {
+
+using experiment::Experiment;
+using experiment::run_experiment;
 
 using controllers::Condition;
 using scenarios::DecisionType;

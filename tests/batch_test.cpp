@@ -1,20 +1,20 @@
-#include "analysis/batch.h"
+#include "experiment/batch.h"
 
 #include <gtest/gtest.h>
 
-#include "analysis/experiment.h"
+#include "experiment/experiment.h"
 #include "analysis/summary_json.h"
 #include "scenarios/agent_factory.h"
 #include "tests/scenario_fixture.h"
 
-namespace dyadsim::analysis {
+namespace dyadsim::experiment {
 namespace {
 
 TEST(Batch, AggregateGivesEachFiguresDistributionAndEachFindingsFraction) {
   std::vector<ReplicationResult> reps(4);
   for (int i = 0; i < 4; ++i) {
     reps[i].summary.rms_max_m = i;
-    reps[i].summary.first_crossing_vs_threshold = {{1.0, 2.0 * i, kNaN}};
+    reps[i].summary.first_crossing_vs_threshold = {{1.0, 2.0 * i, analysis::kNaN}};
     reps[i].summary.t_tests = {{"x.y", "A", "B"}};
     reps[i].findings = {{"f", "S", "said", "p", "s", i % 2 == 0}};
   }
@@ -33,8 +33,8 @@ TEST(Batch, ReplicationsDifferAndEachIsReproducible) {
   scenarios::Scenario sc = test::short_scenario();
   sc.protocol.dyads = 1;
   sc.protocol.robot_alone_trials = 1;
-  const Reproduction r0 = reproduce(sc, false, 2, true, 0), r0b = reproduce(sc, false, 1, true, 0);
-  const Reproduction r1 = reproduce(sc, false, 2, true, 1);
+  const Reproduction r0 = reproduce(sc, {.jobs = 2}), r0b = reproduce(sc, {.jobs = 1});
+  const Reproduction r1 = reproduce(sc, {.jobs = 2, .replication = 1});
   EXPECT_EQ(to_json(r0.analysis.summary).dump(), to_json(r0b.analysis.summary).dump());
   EXPECT_NE(to_json(r0.analysis.summary).dump(), to_json(r1.analysis.summary).dump());
   EXPECT_EQ(r1.analysis.summary.run->replication, 1);
@@ -47,9 +47,9 @@ TEST(Batch, ReusedHumanTrialsGiveTheSameResultAsRecomputingForRobotKeys) {
   scenarios::Scenario cell = base;
   scenarios::apply_override(cell, "robot.force_threshold_N=0.4");
   scenarios::apply_override(cell, "robot.hold_time_s=0.3");
-  const HumanPhase shared = human_phase(base, false, 2, true, 3);
+  const HumanPhase shared = human_phase(base, {.jobs = 2, .replication = 3});
   const Reproduction reused = complete(shared, cell, 2);
-  const Reproduction fresh = reproduce(cell, false, 2, true, 3);
+  const Reproduction fresh = reproduce(cell, {.jobs = 2, .replication = 3});
   EXPECT_EQ(to_json(reused.analysis.summary).dump(), to_json(fresh.analysis.summary).dump());
   EXPECT_EQ(scenarios::to_yaml(reused.scenario), scenarios::to_yaml(fresh.scenario));
 }
@@ -71,4 +71,4 @@ TEST(Batch, SkippingTheTrainingTrialsChangesNoResult) {
 }
 
 }  // namespace
-}  // namespace dyadsim::analysis
+}  // namespace dyadsim::experiment

@@ -1,17 +1,19 @@
-#include "analysis/calibrate.h"
+#include "experiment/calibrate.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "analysis/experiment.h"
+#include "experiment/experiment.h"
 #include "scenarios/agent_factory.h"
 #include "tests/scenario_fixture.h"
 
 #include <filesystem>
 #include <fstream>
 
-namespace dyadsim::analysis {
+namespace dyadsim::experiment {
 namespace {
+
+using analysis::RunSummary;
 
 std::filesystem::path write_temp(const std::string& name, const std::string& text) {
   const auto p = std::filesystem::temp_directory_path() / name;
@@ -155,4 +157,4 @@ TEST(Calibration, ATargetIsTheMeanOverTheReplications) {
 }
 
 }  // namespace
-}  // namespace dyadsim::analysis
+}  // namespace dyadsim::experiment

@@ -4,7 +4,7 @@
 
 #include <sstream>
 
-#include "analysis/experiment.h"
+#include "experiment/experiment.h"
 #include "analysis/summary_json.h"
 #include "analysis/stats.h"
 #include "sim/random.h"
@@ -26,8 +26,8 @@ std::vector<json> sample(int n, double mean, double sd, std::uint32_t index) {
 TEST(Regress, FigureTableHoldsEveryNumberBooleanAndFindingOfEachReplication) {
   scenarios::Scenario sc = test::short_scenario();
   sc.protocol.dyads = 1;
-  const auto s0 = to_json(reproduce(sc, false, 2, true, 0).analysis.summary),
-             s1 = to_json(reproduce(sc, false, 2, true, 1).analysis.summary);
+  const auto s0 = to_json(experiment::reproduce(sc, {.jobs = 2, .replication = 0}).analysis.summary),
+             s1 = to_json(experiment::reproduce(sc, {.jobs = 2, .replication = 1}).analysis.summary);
   const FigureTable t = figure_table({s0, s1});
   ASSERT_TRUE(t.count("/predictors/1C/accuracy"));
   EXPECT_EQ(t.at("/predictors/1C/accuracy")[1], s1["predictors"]["1C"]["accuracy"]);

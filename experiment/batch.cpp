@@ -1,4 +1,4 @@
-#include "analysis/batch.h"
+#include "experiment/batch.h"
 
 #include <cstdio>
 #include <map>
@@ -7,7 +7,7 @@
 #include "analysis/stats.h"
 #include "analysis/summary_json.h"
 
-namespace dyadsim::analysis {
+namespace dyadsim::experiment {
 
 namespace {
 
@@ -28,6 +28,17 @@ ordered_json number(double v) { return std::isfinite(v) ? ordered_json(v) : orde
 
 }  // namespace
 
+std::vector<double> power(const std::vector<ReplicationResult>& reps) {
+  std::vector<double> p;
+  if (reps.empty()) return p;
+  for (size_t i = 0; i < reps.front().findings.size(); ++i) {
+    int yes = 0;
+    for (const ReplicationResult& r : reps) yes += r.findings.at(i).reproduced;
+    p.push_back(double(yes) / double(reps.size()));
+  }
+  return p;
+}
+
 ordered_json aggregate(const std::vector<ReplicationResult>& reps) {
   ordered_json a;
   a["replications"] = reps.size();
@@ -41,7 +52,7 @@ ordered_json aggregate(const std::vector<ReplicationResult>& reps) {
   std::map<std::string, std::vector<double>> values;
   for (const ReplicationResult& r : reps) {
     std::vector<std::pair<std::string, double>> l;
-    leaves(to_json(r.summary), "", l);
+    leaves(analysis::to_json(r.summary), "", l);
     for (const auto& [k, v] : l) {
       if (!values.count(k)) order.push_back(k);
       values[k].push_back(v);
@@ -50,21 +61,19 @@ ordered_json aggregate(const std::vector<ReplicationResult>& reps) {
   ordered_json figures = ordered_json::object();
   for (const std::string& k : order) {
     const std::vector<double>& v = values[k];
-    const Summary s = summarize(v);
+    const analysis::Summary s = analysis::summarize(v);
     double lo = v.front(), hi = v.front();
     for (double x : v) lo = std::min(lo, x), hi = std::max(hi, x);
     figures[k] = {{"mean", number(s.mean)}, {"sd", number(s.sd)}, {"min", lo}, {"max", hi}, {"n", s.n}};
   }
   a["figures"] = figures;
   ordered_json findings = ordered_json::array();
-  if (!reps.empty())
-    for (size_t i = 0; i < reps.front().findings.size(); ++i) {
-      int yes = 0;
-      for (const ReplicationResult& r : reps) yes += r.findings.at(i).reproduced;
-      const FindingCheck& f = reps.front().findings[i];
-      findings.push_back({{"id", f.id}, {"section", f.section}, {"statement", f.statement}, {"paper", f.paper},
-                          {"fraction_reproduced", double(yes) / double(reps.size())}});
-    }
+  const std::vector<double> fractions = power(reps);
+  for (size_t i = 0; i < fractions.size(); ++i) {
+    const analysis::FindingCheck& f = reps.front().findings[i];
+    findings.push_back({{"id", f.id}, {"section", f.section}, {"statement", f.statement}, {"paper", f.paper},
+                        {"fraction_reproduced", fractions[i]}});
+  }
   a["findings"] = findings;
   return a;
 }
@@ -86,4 +95,4 @@ void write_aggregate_md(const ordered_json& a, std::ostream& os) {
   os << "\nEvery summary figure's distribution over the replications is in aggregate.json.\n";
 }
 
-}  // namespace dyadsim::analysis
+}  // namespace dyadsim::experiment

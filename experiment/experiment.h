@@ -1,5 +1,6 @@
 // The paper's experiment end to end: expand the protocol, run every trial (jobs at a
-// time), extract and score each trial's choices in its worker, and analyse the sample.
+// time), extract and score each trial's choices in its worker, and analyse the sample
+// (analysis/, which runs no trial).
 #pragma once
 
 #include <array>
@@ -15,7 +16,13 @@
 #include "scenarios/scenario.h"
 #include "scenarios/trial.h"
 
-namespace dyadsim::analysis {
+namespace dyadsim::experiment {
+
+// The analysis' types that a run's results are made of.
+using analysis::Analysis;
+using analysis::ChoiceRecord;
+using analysis::FindingCheck;
+using analysis::RobotFit;
 
 struct DivergedTrial {
   std::string trial;
@@ -44,9 +51,6 @@ struct Experiment {
 Experiment run_experiment(const scenarios::Scenario& sc, const scenarios::AgentFactory& agents, int jobs,
                           int replication = 0, const std::vector<controllers::Condition>& only = {});
 
-}  // namespace dyadsim::analysis
-
-namespace dyadsim::analysis {
 
 // One replication end to end, as `dyadsim reproduce` and `dyadsim batch` run it: the
 // experiment, its analysis (summary.json with the robot fit and any diverged trials), and
@@ -58,10 +62,16 @@ struct Reproduction {
   Analysis analysis;
   std::vector<FindingCheck> findings;
 };
-// `partner`, when given, holds the robot handles of the HRP and ROBOT_ALONE trials instead
-// of the paper's robot (fit_robot then still fits the paper's robot, which it replaces).
-Reproduction reproduce(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication = 0,
-                       const scenarios::PartnerFactory& partner = {});
+struct RunOptions {
+  scenarios::AgentKind agents = scenarios::AgentKind::kModel;  // kScripted: scripted agents on every handle
+  int jobs = 1;                                                 // trials at once; results do not depend on it
+  bool fit_robot = true;  // fit the robot's start time, movement and stiffnesses to the HFOP leaders
+  int replication = 0;
+  // When given, the robot handles of the HRP and ROBOT_ALONE trials instead of the paper's
+  // robot (fit_robot then still fits the paper's robot, which it replaces).
+  scenarios::PartnerFactory partner = {};
+};
+Reproduction reproduce(const scenarios::Scenario& sc, const RunOptions& options = {});
 
 // The same in two phases. The human phase (HFOP and ALONE trials) does
 // not depend on any robot.* key, so a sweep over robot keys runs it once per replication
@@ -69,11 +79,11 @@ Reproduction reproduce(const scenarios::Scenario& sc, bool scripted, int jobs, b
 // the cell differs from base in robot.* keys only (tested).
 struct HumanPhase {
   Experiment experiment;  // HFOP and ALONE
-  bool fit_robot = true, scripted = false;
-  int replication = 0;
+  RunOptions options;     // as run (options.partner is not used by this phase)
 };
-HumanPhase human_phase(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication);
+HumanPhase human_phase(const scenarios::Scenario& sc, const RunOptions& options);
+// Runs the robot phase with phase.options, but `jobs` and `partner` of its own.
 Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, int jobs,
                       const scenarios::PartnerFactory& partner = {});
 
-}  // namespace dyadsim::analysis
+}  // namespace dyadsim::experiment

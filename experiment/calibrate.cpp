@@ -1,4 +1,4 @@
-#include "analysis/calibrate.h"
+#include "experiment/calibrate.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -8,11 +8,14 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "analysis/experiment.h"
+#include "experiment/experiment.h"
 #include "analysis/summary_json.h"
 #include "scenarios/agent_factory.h"
 
-namespace dyadsim::analysis {
+namespace dyadsim::experiment {
+
+using analysis::RunSummary;
+using analysis::TestResult;
 
 namespace {
 
@@ -81,7 +84,7 @@ double CalibrationTarget::read(const RunSummary& s) const {
     if (!v) throw std::invalid_argument("calibration target '" + figure() + "': no such figure in summary.json");
     return *v;
   }
-  const nlohmann::ordered_json j = to_json(s);
+  const nlohmann::ordered_json j = analysis::to_json(s);
   const nlohmann::ordered_json::json_pointer p(summary);
   if (!j.contains(p))
     throw std::invalid_argument("calibration target '" + summary + "': no such figure in summary.json");
@@ -99,7 +102,7 @@ namespace {
 // to a number outside summary.json's arrays.
 void check_figure(const CalibrationTarget& c, const std::filesystem::path& file) {
   if (!c.test.empty()) {
-    const std::vector<std::string>& ids = test_ids();
+    const std::vector<std::string>& ids = analysis::test_ids();
     if (std::find(ids.begin(), ids.end(), c.test) == ids.end()) {
       std::string known;
       for (const std::string& id : ids) known += (known.empty() ? "" : ", ") + id;
@@ -120,7 +123,7 @@ void check_figure(const CalibrationTarget& c, const std::filesystem::path& file)
     bad(file, "targets[].summary = '" + c.summary +
                   "': an array index, which moves when the array does; name a test by its id instead, e.g. "
                   "{test: tableII.HFOP.SAME-OPPO, stat: t} (scenarios/calibration/README.md)");
-  if (!to_json(RunSummary{}).contains(nlohmann::ordered_json::json_pointer(c.summary)))
+  if (!analysis::to_json(RunSummary{}).contains(nlohmann::ordered_json::json_pointer(c.summary)))
     bad(file, "targets[].summary = '" + c.summary + "': no such figure in summary.json");
 }
 
@@ -233,7 +236,7 @@ CalibrationResult calibrate(const scenarios::Scenario& start, const CalibrationS
     for (int r = 0; r < spec.replications; ++r) {
       Experiment e = run_experiment(s, scenarios::make_agents(s), jobs, r, spec.conditions);
       diverged = diverged || !e.diverged.empty();
-      const Analysis a = analyse(e.records, s);
+      const analysis::Analysis a = analysis::analyse(e.records, s);
       for (size_t k = 0; k < spec.targets.size(); ++k) sum[k] += spec.targets[k].read(a.summary);
     }
     for (size_t k = 0; k < spec.targets.size(); ++k) {
@@ -282,4 +285,4 @@ CalibrationResult calibrate(const scenarios::Scenario& start, const CalibrationS
   return result;
 }
 
-}  // namespace dyadsim::analysis
+}  // namespace dyadsim::experiment

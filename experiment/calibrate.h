@@ -18,7 +18,7 @@
 #include "analysis/summary.h"
 #include "scenarios/scenario.h"
 
-namespace dyadsim::analysis {
+namespace dyadsim::experiment {
 
 struct CalibrationTarget {
   // kValue: the figure should equal `value`; kAtLeast / kAtMost: it should not fall below /
@@ -30,7 +30,7 @@ struct CalibrationTarget {
   std::string summary;  // "<test>/<stat>" or the pointer: calibration.csv's column
   // The figure's value in a summary (NaN if undefined there). Throws std::invalid_argument
   // naming the figure if the summary has no such figure.
-  double read(const RunSummary& s) const;
+  double read(const analysis::RunSummary& s) const;
   double value = 0.0;   // the paper's value, or the bound
   double scale = 1.0;   // > 0: a deviation of one scale costs 1
   double weight = 1.0;  // >= 0
@@ -80,4 +80,4 @@ struct CalibrationResult {
 CalibrationResult calibrate(const scenarios::Scenario& start, const CalibrationSpec& spec, int jobs,
                             const std::function<void(const CalibrationStep&)>& progress = {});
 
-}  // namespace dyadsim::analysis
+}  // namespace dyadsim::experiment

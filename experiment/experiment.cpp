@@ -1,4 +1,4 @@
-#include "analysis/experiment.h"
+#include "experiment/experiment.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,10 +8,10 @@
 #include "analysis/extract.h"
 #include "analysis/stats.h"
 #include "scenarios/agent_factory.h"
-#include "scenarios/experiment.h"
+#include "scenarios/run_trials.h"
 #include "scenarios/protocol.h"
 
-namespace dyadsim::analysis {
+namespace dyadsim::experiment {
 
 std::string describe_diverged(const std::vector<DivergedTrial>& diverged) {
   std::string s = std::to_string(diverged.size()) + " trial(s) diverged and were not scored: ";
@@ -42,8 +42,8 @@ Experiment run_experiment(const scenarios::Scenario& sc, const scenarios::AgentF
       sc, trials, agents, {.keep_samples = true}, jobs, [&sc](const scenarios::TrialLog& log) {
         Scored s;
         if (log.ok()) {
-          s.records = extract_choices(log, sc);
-          if (log.spec.condition == controllers::Condition::kAlone) s.alone_body_rms = body_tracking_rms(log);
+          s.records = analysis::extract_choices(log, sc);
+          if (log.spec.condition == controllers::Condition::kAlone) s.alone_body_rms = analysis::body_tracking_rms(log);
         }
         else s.diverged = DivergedTrial{log.spec.name(), log.diagnostics.time, log.diagnostics.what};
         return s;
@@ -58,33 +58,27 @@ Experiment run_experiment(const scenarios::Scenario& sc, const scenarios::AgentF
   return e;
 }
 
-}  // namespace dyadsim::analysis
 
-namespace dyadsim::analysis {
-
-HumanPhase human_phase(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication) {
+HumanPhase human_phase(const scenarios::Scenario& sc, const RunOptions& options) {
   using controllers::Condition;
-  const auto kind = scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel;
   HumanPhase h;
-  h.fit_robot = fit_robot;
-  h.scripted = scripted;
-  h.replication = replication;
-  h.experiment = run_experiment(sc, scenarios::make_agents(sc, kind), jobs, replication, {Condition::kHfop, Condition::kAlone});
+  h.options = options;
+  h.options.partner = {};
+  h.experiment = run_experiment(sc, scenarios::make_agents(sc, options.agents), options.jobs, options.replication,
+                                {Condition::kHfop, Condition::kAlone});
   return h;
 }
 
-}  // namespace dyadsim::analysis
-
-namespace dyadsim::analysis {
 
 Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, int jobs,
                       const scenarios::PartnerFactory& partner) {
   using controllers::Condition;
   Reproduction r;
   r.scenario = sc;
-  if (phase.fit_robot) {
+  const RunOptions& o = phase.options;
+  if (o.fit_robot) {
     try {
-      r.fit = fit_robot(phase.experiment.records, phase.experiment.alone_body_rms, sc, phase.replication);
+      r.fit = analysis::fit_robot(phase.experiment.records, phase.experiment.alone_body_rms, sc, o.replication);
     } catch (const std::invalid_argument& e) {
       if (phase.experiment.diverged.empty()) throw;
       throw DivergedError(describe_diverged(phase.experiment.diverged) + "; so the robot could not be fitted (" +
@@ -98,28 +92,26 @@ Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, in
     r.scenario.robot.start_time_sd_s = r.fit.start_time_sd_s;
     r.scenario.validate();
   }
-  const auto kind = phase.scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel;
-  const Experiment robot = run_experiment(r.scenario, scenarios::make_agents(r.scenario, kind, partner), jobs, phase.replication,
-                                          {Condition::kHrp, Condition::kRobotAlone});
+  const Experiment robot = run_experiment(r.scenario, scenarios::make_agents(r.scenario, o.agents, partner), jobs,
+                                          o.replication, {Condition::kHrp, Condition::kRobotAlone});
   r.experiment = phase.experiment;
   r.experiment.records.insert(r.experiment.records.end(), robot.records.begin(), robot.records.end());
   r.experiment.diverged.insert(r.experiment.diverged.end(), robot.diverged.begin(), robot.diverged.end());
   r.experiment.trials += robot.trials;
 
-  r.analysis = analyse(r.experiment.records, r.scenario);
-  RunInfo info;
+  r.analysis = analysis::analyse(r.experiment.records, r.scenario);
+  analysis::RunInfo info;
   for (const auto& d : r.experiment.diverged) info.diverged_trials.push_back({d.trial, d.time, d.what});
-  info.agents = phase.scripted ? "scripted" : "model";
-  info.replication = phase.replication;
-  if (phase.fit_robot) info.robot_fit = r.fit;
+  info.agents = o.agents == scenarios::AgentKind::kScripted ? "scripted" : "model";
+  info.replication = o.replication;
+  if (o.fit_robot) info.robot_fit = r.fit;
   r.analysis.summary.run = std::move(info);
-  r.findings = check_findings(r.analysis.summary);
+  r.findings = analysis::check_findings(r.analysis.summary);
   return r;
 }
 
-Reproduction reproduce(const scenarios::Scenario& sc, bool scripted, int jobs, bool fit_robot, int replication,
-                       const scenarios::PartnerFactory& partner) {
-  return complete(human_phase(sc, scripted, jobs, fit_robot, replication), sc, jobs, partner);
+Reproduction reproduce(const scenarios::Scenario& sc, const RunOptions& options) {
+  return complete(human_phase(sc, options), sc, options.jobs, options.partner);
 }
 
-}  // namespace dyadsim::analysis
+}  // namespace dyadsim::experiment

@@ -10,17 +10,21 @@
 #include "analysis/report.h"
 #include "analysis/summary.h"
 
-namespace dyadsim::analysis {
+namespace dyadsim::experiment {
 
 struct ReplicationResult {
-  RunSummary summary;
-  std::vector<FindingCheck> findings;
+  analysis::RunSummary summary;
+  std::vector<analysis::FindingCheck> findings;
 };
 
 // aggregate.json: "replications", "figures" (every numeric leaf of summary.json, by JSON
 // pointer: mean, sd, min, max, n), "findings" (id, statement, paper, fraction reproduced),
 // and, only if some trials diverged, "diverged": {"trials", "replications"}.
+// Each finding's fraction of the replications that reproduce it, in check_findings order
+// (its power at the protocol's sample size).
+std::vector<double> power(const std::vector<ReplicationResult>& reps);
+
 nlohmann::ordered_json aggregate(const std::vector<ReplicationResult>& reps);
 void write_aggregate_md(const nlohmann::ordered_json& aggregate, std::ostream& os);
 
-}  // namespace dyadsim::analysis
+}  // namespace dyadsim::experiment

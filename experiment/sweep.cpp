@@ -1,0 +1,166 @@
+#include "experiment/sweep.h"
+
+#include <atomic>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+
+#include "analysis/paper.h"
+#include "analysis/robot_fit.h"
+#include "analysis/stats.h"
+#include "experiment/experiment.h"
+#include "sim/parallel.h"
+
+namespace dyadsim::experiment {
+
+namespace {
+
+using analysis::RunSummary;
+using controllers::Condition;
+using scenarios::DecisionType;
+
+std::string num(double v) {
+  if (std::isnan(v)) return "NA";
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+double hrp(const RunSummary& s, DecisionType t) { return s.performance_of(Condition::kHrp).of(t).mean; }
+double hrp_same(const RunSummary& s) { return hrp(s, DecisionType::kSame); }
+double hrp_one(const RunSummary& s) { return hrp(s, DecisionType::kOne); }
+double hrp_oppo(const RunSummary& s) { return hrp(s, DecisionType::kOppo); }
+double human_lead(const RunSummary& s) { return s.dominance.human_lead_fraction; }
+double conflicts_won(const RunSummary& s) { return s.dominance.conflicts_won_by_robot_fraction; }
+
+}  // namespace
+
+SweepAxis parse_axis(const std::string& spec) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
+    throw std::invalid_argument("--grid " + spec + ": expected key=v1,v2,...");
+  SweepAxis a{spec.substr(0, eq), {}};
+  for (size_t from = eq + 1; from <= spec.size();) {
+    const size_t comma = std::min(spec.find(',', from), spec.size());
+    if (comma == from) throw std::invalid_argument("--grid " + spec + ": empty value");
+    a.values.push_back(spec.substr(from, comma - from));
+    from = comma + 1;
+  }
+  return a;
+}
+
+SweepPlan plan_sweep(const scenarios::Scenario& base, const std::vector<SweepAxis>& axes) {
+  SweepPlan plan;
+  plan.axes = axes;
+  // Every cell fits the robot from its humans: a fitted key would be overwritten.
+  for (const SweepAxis& a : axes)
+    for (std::string_view fitted : analysis::kRobotFittedKeys)
+      if (a.key == fitted)
+        throw std::invalid_argument("--grid " + a.key + ": this key is fitted from the simulated HFOP leaders in every "
+                                    "cell (docs/robot.md), so a grid over it would not change the robot");
+  // The cartesian product, the last axis fastest.
+  std::vector<std::vector<std::string>> sets{{}};
+  for (const SweepAxis& a : axes) {
+    std::vector<std::vector<std::string>> next;
+    for (const auto& c : sets)
+      for (const std::string& v : a.values) {
+        next.push_back(c);
+        next.back().push_back(a.key + "=" + v);
+      }
+    sets = std::move(next);
+  }
+  for (auto& c : sets) {
+    scenarios::Scenario s = base;
+    for (const std::string& set : c) scenarios::apply_override(s, set);
+    s.validate();  // a bad cell fails before anything runs
+    plan.cells.push_back({std::move(c), std::move(s)});
+  }
+  plan.robot_only = true;
+  for (const SweepAxis& a : axes) plan.robot_only = plan.robot_only && a.key.rfind("robot.", 0) == 0;
+  return plan;
+}
+
+std::string describe(const SweepCell& cell) {
+  std::string s;
+  for (const std::string& set : cell.sets) s += (s.empty() ? "" : ", ") + set;
+  return s;
+}
+
+std::string cell_name(size_t cell) {
+  char name[32];
+  std::snprintf(name, sizeof name, "cell_%03zu", cell);
+  return name;
+}
+
+std::vector<std::vector<ReplicationResult>> run_sweep(const scenarios::Scenario& base, const SweepPlan& plan,
+                                                      const SweepOptions& o) {
+  const auto note = [&](const std::string& line) {
+    if (o.note) o.note(line);
+  };
+  // Replications are the unit of parallel work (as in dyadsim batch); each fills its own
+  // slot in every cell, so the result is the same for any jobs.
+  std::vector<std::vector<ReplicationResult>> results(plan.cells.size(), std::vector<ReplicationResult>(o.replications));
+  const int at_once = std::min(o.jobs, o.replications), trial_jobs = std::max(1, o.jobs / at_once);
+  std::atomic<int> finished{0};
+  sim::parallel_for(o.replications, at_once, [&](size_t r) {
+    const int rep = static_cast<int>(r);
+    const RunOptions run_options{.jobs = trial_jobs, .replication = rep};
+    std::optional<HumanPhase> shared;
+    if (plan.robot_only) shared = human_phase(base, run_options);
+    for (size_t c = 0; c < plan.cells.size(); ++c) {
+      const std::string where = cell_name(c) + " (" + describe(plan.cells[c]) + "), replication " + std::to_string(r);
+      try {
+        const Reproduction run = shared ? complete(*shared, plan.cells[c].scenario, trial_jobs)
+                                        : reproduce(plan.cells[c].scenario, run_options);
+        if (!run.experiment.diverged.empty()) note(where + ": " + describe_diverged(run.experiment.diverged));
+        results[c][r] = {run.analysis.summary, run.findings};
+      } catch (const DivergedError& e) {
+        throw DivergedError(where + ": " + e.what(), e.trials);
+      }
+    }
+    note("replication " + std::to_string(r) + " of all " + std::to_string(plan.cells.size()) + " cells done (" +
+         std::to_string(++finished) + "/" + std::to_string(o.replications) + ")" +
+         (plan.robot_only ? ", human trials shared across cells" : ""));
+  });
+  return results;
+}
+
+double mean_of(const std::vector<ReplicationResult>& reps, Figure figure) {
+  std::vector<double> v;
+  for (const ReplicationResult& r : reps) v.push_back(figure(r.summary));
+  return analysis::summarize(v).mean;
+}
+
+BestCells best_cells(const std::vector<std::vector<ReplicationResult>>& results) {
+  BestCells best;
+  double best_lead_err = INFINITY, best_perf = -INFINITY;
+  for (size_t c = 0; c < results.size(); ++c) {
+    const double err = std::abs(mean_of(results[c], human_lead) - analysis::paper::kHumanLeadFraction);
+    if (err < best_lead_err) best_lead_err = err, best.closest_lead = c;
+    const double perf =
+        (mean_of(results[c], hrp_same) + mean_of(results[c], hrp_one) + mean_of(results[c], hrp_oppo)) / 3.0;
+    if (perf > best_perf) best_perf = perf, best.best_performance = c;
+  }
+  return best;
+}
+
+std::string sweep_csv(const SweepPlan& plan, const std::vector<std::vector<ReplicationResult>>& results) {
+  std::string csv;
+  for (const SweepAxis& a : plan.axes) csv += a.key + ",";
+  csv += "hrp_same,hrp_one,hrp_oppo,human_lead_fraction,conflicts_won_by_robot_fraction";
+  if (!results.empty() && !results[0].empty())
+    for (const analysis::FindingCheck& f : results[0][0].findings) csv += ",power:" + f.id;
+  csv += '\n';
+  for (size_t c = 0; c < plan.cells.size(); ++c) {
+    for (const std::string& set : plan.cells[c].sets) csv += set.substr(set.find('=') + 1) + ",";
+    const auto& reps = results.at(c);
+    csv += num(mean_of(reps, hrp_same)) + "," + num(mean_of(reps, hrp_one)) + "," + num(mean_of(reps, hrp_oppo)) + "," +
+           num(mean_of(reps, human_lead)) + "," + num(mean_of(reps, conflicts_won));
+    for (double p : power(reps)) csv += "," + num(p);
+    csv += '\n';
+  }
+  return csv;
+}
+
+}  // namespace dyadsim::experiment

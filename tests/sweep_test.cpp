@@ -1,0 +1,131 @@
+// The sweep's logic apart from the command line: the grid, the shared human trials, the
+// best cells and sweep.csv (tests/cli/batch_paths.sh runs the command end to end).
+#include "experiment/sweep.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "analysis/summary_json.h"
+#include "experiment/experiment.h"
+#include "tests/scenario_fixture.h"
+
+namespace dyadsim::experiment {
+namespace {
+
+using controllers::Condition;
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Sweep, AxesParseAndBadOnesAreNamed) {
+  const SweepAxis a = parse_axis("robot.hold_time_s=0.2,0.3,0.4");
+  EXPECT_EQ(a.key, "robot.hold_time_s");
+  EXPECT_EQ(a.values, (std::vector<std::string>{"0.2", "0.3", "0.4"}));
+  EXPECT_EQ(parse_axis("k=1").values, std::vector<std::string>{"1"});
+  EXPECT_EQ(error_of([] { parse_axis("robot.hold_time_s"); }), "--grid robot.hold_time_s: expected key=v1,v2,...");
+  EXPECT_EQ(error_of([] { parse_axis("=1,2"); }), "--grid =1,2: expected key=v1,v2,...");
+  EXPECT_EQ(error_of([] { parse_axis("k="); }), "--grid k=: expected key=v1,v2,...");
+  EXPECT_EQ(error_of([] { parse_axis("k=1,,2"); }), "--grid k=1,,2: empty value");
+  EXPECT_EQ(error_of([] { parse_axis("k=1,"); }), "--grid k=1,: empty value");
+}
+
+TEST(Sweep, CellsAreTheProductWithTheLastAxisFastest) {
+  const scenarios::Scenario base;
+  const SweepPlan p = plan_sweep(base, {parse_axis("robot.hold_time_s=0.2,0.3"), parse_axis("humans.start_mean.mean=0.6,0.7,0.8")});
+  ASSERT_EQ(p.cells.size(), 6u);
+  EXPECT_EQ(p.cells[0].sets, (std::vector<std::string>{"robot.hold_time_s=0.2", "humans.start_mean.mean=0.6"}));
+  EXPECT_EQ(p.cells[1].sets, (std::vector<std::string>{"robot.hold_time_s=0.2", "humans.start_mean.mean=0.7"}));
+  EXPECT_EQ(p.cells[3].sets, (std::vector<std::string>{"robot.hold_time_s=0.3", "humans.start_mean.mean=0.6"}));
+  EXPECT_EQ(p.cells[5].scenario.robot.hold_time_s, 0.3);
+  EXPECT_EQ(describe(p.cells[4]), "robot.hold_time_s=0.3, humans.start_mean.mean=0.7");
+  EXPECT_EQ(cell_name(4), "cell_004");
+  EXPECT_FALSE(p.robot_only);  // a humans.* axis: every cell runs its own human trials
+  EXPECT_TRUE(plan_sweep(base, {parse_axis("robot.hold_time_s=0.2,0.3"), parse_axis("robot.force_threshold_N=1")}).robot_only);
+}
+
+TEST(Sweep, BadCellsAndFittedKeysFailBeforeAnythingRuns) {
+  const scenarios::Scenario base;
+  EXPECT_THAT(error_of([&] { plan_sweep(base, {parse_axis("robot.start_time_mean_s=0.5,0.6")}); }),
+              testing::HasSubstr("--grid robot.start_time_mean_s: this key is fitted"));
+  EXPECT_THAT(error_of([&] { plan_sweep(base, {parse_axis("robot.hold_time_s=0.2,-1")}); }),
+              testing::HasSubstr("robot.hold_time_s"));
+  EXPECT_THAT(error_of([&] { plan_sweep(base, {parse_axis("robot.no_such_key=1")}); }), testing::HasSubstr("robot.no_such_key"));
+}
+
+// A replication whose summary has the given HRP performance and human-lead fraction.
+ReplicationResult made(double same, double one, double oppo, double lead, bool first_finding) {
+  ReplicationResult r;
+  analysis::ConditionPerformance& p = r.summary.performance[static_cast<size_t>(Condition::kHrp)];
+  p.same.mean = same, p.one.mean = one, p.oppo.mean = oppo;
+  r.summary.dominance.human_lead_fraction = lead;
+  r.summary.dominance.conflicts_won_by_robot_fraction = 1.0 - lead;
+  r.findings = {{"tableI.1C.best", "Table I", "", "", "", first_finding}, {"dominance.HRP.human", "Dominance", "", "", "", true}};
+  return r;
+}
+
+TEST(Sweep, BestCellsAreTheClosestLeadAndTheHighestPerformance) {
+  // Cell 0: lead 0.5; cell 1: lead 0.70 (0.04 from 0.66) with low performance; cell 2: lead
+  // 0.70 too (a tie: the earlier cell keeps it) with the highest; cell 3: undefined.
+  const std::vector<std::vector<ReplicationResult>> results = {
+      {made(0.8, 0.8, 0.8, 0.5, true), made(0.8, 0.8, 0.8, 0.5, false)},
+      {made(0.5, 0.5, 0.5, 0.7, true), made(0.5, 0.5, 0.5, 0.7, true)},
+      {made(0.9, 0.9, 0.9, 0.7, false), made(0.9, 0.9, 0.9, 0.7, false)},
+      {made(NAN, NAN, NAN, NAN, false), made(NAN, NAN, NAN, NAN, false)}};
+  const BestCells b = best_cells(results);
+  EXPECT_EQ(b.closest_lead, 1u);
+  EXPECT_EQ(b.best_performance, 2u);
+  EXPECT_EQ(power(results[0]), (std::vector<double>{0.5, 1.0}));
+  EXPECT_DOUBLE_EQ(mean_of(results[0], [](const analysis::RunSummary& s) { return s.dominance.human_lead_fraction; }), 0.5);
+  // An undefined figure in some replications is skipped, as in aggregate.json.
+  const std::vector<ReplicationResult> some = {made(0.8, 0.8, 0.8, NAN, true), made(0.8, 0.8, 0.8, 0.6, true)};
+  EXPECT_EQ(mean_of(some, [](const analysis::RunSummary& s) { return s.dominance.human_lead_fraction; }), 0.6);
+}
+
+TEST(Sweep, CsvHasOneRowPerCellAndAPowerColumnPerFinding) {
+  const SweepPlan p = plan_sweep(scenarios::Scenario{}, {parse_axis("robot.hold_time_s=0.2,0.3")});
+  const std::vector<std::vector<ReplicationResult>> results = {
+      {made(0.75, 0.5, 0.25, 0.5, true), made(0.75, 0.5, 0.25, 0.5, false)},
+      {made(NAN, NAN, NAN, NAN, false), made(NAN, NAN, NAN, NAN, false)}};
+  EXPECT_EQ(sweep_csv(p, results),
+            "robot.hold_time_s,hrp_same,hrp_one,hrp_oppo,human_lead_fraction,conflicts_won_by_robot_fraction,"
+            "power:tableI.1C.best,power:dominance.HRP.human\n"
+            "0.2,0.75,0.5,0.25,0.5,0.5,0.5,1\n"
+            "0.3,NA,NA,NA,NA,NA,0,1\n");
+}
+
+// The shared human trials give each cell what running it alone gives, for any jobs.
+TEST(Sweep, RobotOnlyGridSharesTheHumanTrialsAndChangesNoResult) {
+  scenarios::Scenario base = test::short_scenario();
+  base.protocol.dyads = 1;
+  base.protocol.robot_alone_trials = 1;
+  const SweepPlan p = plan_sweep(base, {parse_axis("robot.force_threshold_N=0.4,0.9")});
+  ASSERT_TRUE(p.robot_only);
+  std::vector<std::string> notes;
+  const auto one = run_sweep(base, p, {.replications = 2, .jobs = 1, .note = [&](const std::string& s) { notes.push_back(s); }});
+  const auto two = run_sweep(base, p, {.replications = 2, .jobs = 2});
+  ASSERT_EQ(one.size(), 2u);
+  for (size_t c = 0; c < 2; ++c) {
+    ASSERT_EQ(one[c].size(), 2u);
+    for (int r = 0; r < 2; ++r) {
+      const std::string shared = analysis::to_json(one[c][r].summary).dump();
+      EXPECT_EQ(shared, analysis::to_json(two[c][r].summary).dump()) << c << " " << r;
+      EXPECT_EQ(shared, analysis::to_json(reproduce(p.cells[c].scenario, {.replication = r}).analysis.summary).dump())
+          << c << " " << r;
+    }
+  }
+  EXPECT_NE(analysis::to_json(one[0][0].summary).dump(), analysis::to_json(one[1][0].summary).dump());
+  ASSERT_EQ(notes.size(), 2u);
+  EXPECT_EQ(notes[1], "replication 1 of all 2 cells done (2/2), human trials shared across cells");
+}
+
+}  // namespace
+}  // namespace dyadsim::experiment
