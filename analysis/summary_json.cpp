@@ -1,5 +1,6 @@
 #include "analysis/summary_json.h"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -45,36 +46,40 @@ Summary stats_from(const ordered_json& j, const std::string& where) {
   return {real(j, where, "mean"), real(j, where, "sd"), integer(j, where, "n")};
 }
 
+// summary.json's robot_fit, in its key order: each key and its member (an integer count or
+// a real figure).
+struct RobotFitField {
+  const char* key;
+  int RobotFit::*count;
+  double RobotFit::*real;
+};
+constexpr std::array<RobotFitField, 12> kRobotFitFields = {{
+    {"from_hfop_leaders", &RobotFit::n, nullptr},
+    {"leader_start_mean_s", nullptr, &RobotFit::leader_mean_s},
+    {"leader_start_sd_s", nullptr, &RobotFit::leader_sd_s},
+    {"reaches", &RobotFit::reaches, nullptr},
+    {"movement_time_s", nullptr, &RobotFit::movement_time_s},
+    {"onset_offset_s", nullptr, &RobotFit::onset_offset_s},
+    {"start_time_mean_s", nullptr, &RobotFit::start_time_mean_s},
+    {"start_time_sd_s", nullptr, &RobotFit::start_time_sd_s},
+    {"choice_stiffness_N_m", nullptr, &RobotFit::choice_stiffness_N_m},
+    {"alone_body_rms_m", nullptr, &RobotFit::alone_body_rms_m},
+    {"body_rms_m", nullptr, &RobotFit::body_rms_m},
+    {"body_stiffness_N_m", nullptr, &RobotFit::body_stiffness_N_m},
+}};
+
 ordered_json robot_fit_json(const RobotFit& f) {
-  return {{"from_hfop_leaders", f.n},
-          {"leader_start_mean_s", f.leader_mean_s},
-          {"leader_start_sd_s", f.leader_sd_s},
-          {"reaches", f.reaches},
-          {"movement_time_s", f.movement_time_s},
-          {"onset_offset_s", f.onset_offset_s},
-          {"start_time_mean_s", f.start_time_mean_s},
-          {"start_time_sd_s", f.start_time_sd_s},
-          {"choice_stiffness_N_m", f.choice_stiffness_N_m},
-          {"alone_body_rms_m", f.alone_body_rms_m},
-          {"body_rms_m", f.body_rms_m},
-          {"body_stiffness_N_m", f.body_stiffness_N_m}};
+  ordered_json j = ordered_json::object();
+  for (const RobotFitField& k : kRobotFitFields) j[k.key] = k.count ? ordered_json(f.*k.count) : ordered_json(f.*k.real);
+  return j;
 }
 
 RobotFit robot_fit_from(const ordered_json& j) {
-  const std::string w = "/robot_fit";
   RobotFit f;
-  f.n = integer(j, w, "from_hfop_leaders");
-  f.leader_mean_s = real(j, w, "leader_start_mean_s");
-  f.leader_sd_s = real(j, w, "leader_start_sd_s");
-  f.reaches = integer(j, w, "reaches");
-  f.movement_time_s = real(j, w, "movement_time_s");
-  f.onset_offset_s = real(j, w, "onset_offset_s");
-  f.start_time_mean_s = real(j, w, "start_time_mean_s");
-  f.start_time_sd_s = real(j, w, "start_time_sd_s");
-  f.choice_stiffness_N_m = real(j, w, "choice_stiffness_N_m");
-  f.alone_body_rms_m = real(j, w, "alone_body_rms_m");
-  f.body_rms_m = real(j, w, "body_rms_m");
-  f.body_stiffness_N_m = real(j, w, "body_stiffness_N_m");
+  for (const RobotFitField& k : kRobotFitFields) {
+    if (k.count) f.*k.count = integer(j, "/robot_fit", k.key);
+    else f.*k.real = real(j, "/robot_fit", k.key);
+  }
   return f;
 }
 

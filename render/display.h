@@ -1,5 +1,5 @@
 // The display model: what one subject's monitor shows at one instant, as a list of 2-D
-// draw commands in pixels (paper, "Material" and Figures 1-2; DESIGN.md "The task").
+// draw commands in pixels (paper, "Material" and Figures 1-2).
 //
 //   black background; the path as a white line scrolling down at the task's scroll speed,
 //   split into two branches at a fork; the branch highlighted for that subject drawn over

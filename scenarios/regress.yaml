@@ -1,7 +1,7 @@
 # The CI regression scenario (dyadsim regress, baseline tests/baselines/regress.json): two
 # dyads, so that the paper's comparisons have a sample, in 50 s trials holding two choices of
 # each decision type (balanced). Small enough for CI: a replication takes about 2 s.
-#   body_duration = (50 - 6 × 5) / 7 ≈ 2.86 s
+#   choice_duration = 4.7 s (as in smoke.yaml), body_duration = (50 - 6 × 4.7) / 7 ≈ 3.11 s
 
 seed: 1
 

@@ -1,7 +1,7 @@
 // A scenario: everything one experiment needs, from the rig's physics to the protocol, and
 // the seed every random stream derives from.
 //
-// Scenarios are layered and strict (STYLE.md, "Strict, layered scenarios"):
+// Scenarios are layered and strict:
 //   struct defaults  ←  a YAML scenario file  ←  `--set key.path=value`, in order,
 // then validate() once. The YAML mirrors the structs as nested maps, and a key path is the
 // name the validators use in their messages, e.g.

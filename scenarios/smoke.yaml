@@ -1,7 +1,8 @@
 # A tiny, fast scenario for tests and CI: one dyad, the fewest trials that still include
 # an analysed one, and short trials in which each decision type occurs exactly once
 # (balanced scheme, 3 choices, equal weights). Unset keys keep their struct defaults.
-#   body_duration = (25 - 3 × 5) / 4 = 2.5 s
+#   choice_duration = 1 + 0.2 + 3 + 0.5 = 4.7 s (choice_straight + fork_transition +
+#   branch_hold + merge_transition), body_duration = (25 - 3 × 4.7) / 4 = 2.725 s
 
 seed: 1
 

@@ -1,6 +1,6 @@
 // The tracking task: the path that scrolls down both subjects' screens, the decision type
 // of each fork, what each subject's screen highlights, and the cursor's colour feedback
-// (Roche & Saint-Bauzel, "Material" and "CHOICE Parts analysis"; DESIGN.md "The task").
+// (Roche & Saint-Bauzel, "Material" and "CHOICE Parts analysis").
 //
 // Everything here is indexed by t, the time in seconds since the trial started, and
 // describes the part of the path that is under the cursor at t. The screen shows the path

@@ -26,7 +26,8 @@ namespace dyadsim::scenarios {
 using AgentFactory = std::function<std::unique_ptr<agents::Agent>(
     const TrialSpec& spec, int handle, controllers::Role role)>;
 
-// Until the synthetic humans and the robot exist: scripted agents on every handle.
+// Scripted agents on every handle, for tests and probes (the human and robot models are
+// make_agents', scenarios/agent_factory.h).
 AgentFactory scripted_agents();
 
 struct TrialSample {

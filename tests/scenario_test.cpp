@@ -254,6 +254,16 @@ TEST(Scenario, SmokeScenarioIsSmallWithOneForkOfEachType) {
   EXPECT_EQ(count, (std::array<int, 3>{1, 1, 1}));
 }
 
+// The arithmetic in smoke.yaml's and regress.yaml's opening comments.
+TEST(Scenario, SmokeAndRegressCommentsGiveTheirBodyDuration) {
+  const Scenario smoke = load_scenario_file(kScenarioDir / "smoke.yaml");
+  EXPECT_NEAR(smoke.task.choice_duration(), 4.7, 1e-12);
+  EXPECT_NEAR(smoke.task.body_duration(), 2.725, 1e-12);
+  const Scenario regress = load_scenario_file(kScenarioDir / "regress.yaml");
+  EXPECT_NEAR(regress.task.choice_duration(), 4.7, 1e-12);
+  EXPECT_NEAR(regress.task.body_duration(), 3.11, 0.005);
+}
+
 TEST(Scenario, ResolvedYamlRoundTripsExactly) {
   for (Scenario s : {Scenario{}, odd_scenario(), load_scenario_file(kScenarioDir / "paper.yaml")}) {
     apply_override(s, "task.red_above=0.30000000000000004");  // 0.1 + 0.2 needs 17 digits

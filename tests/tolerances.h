@@ -7,9 +7,9 @@ namespace dyadsim::test {
 // 0.03 % in every condition (the fit of x = ½ a t² through the cable's ringing); the
 // probe subtracts the friction it expects, and the viscous part alone is 0.9 % of the
 // step at the probe's speed, so a rig that lost it must fail: 0.3 %, ten times the
-// measured error and a third of that term (issue 20).
+// measured error and a third of that term.
 inline constexpr double kEffectiveMassRelTol = 0.003;
-// HFOP handles under 1 N opposing forces stay within this of each other (issue 2).
+// HFOP handles under 1 N opposing forces stay within this of each other.
 inline constexpr double kHfopMismatch = 1e-3;  // m
 // Energy drift of a frictionless, undamped rig turning coherently over 10 s, relative.
 // dWorldStep's hinge constraints are velocity-level: drift comes from rounding only.
