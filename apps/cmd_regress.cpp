@@ -91,14 +91,14 @@ void add_regress_command(CLI::App& app) {
         try {
           return run_replications(rs, o->jobs, progress,
                                   [&](int r, int trial_jobs) { return replication_summary(sc, spec, r, trial_jobs); });
-        } catch (const analysis::DivergedError& e) {
+        } catch (const experiment::DivergedError& e) {
           if (!o->update) throw;
-          throw analysis::DivergedError(std::string(e.what()) + "; no baseline written from diverged trials", e.trials);
+          throw experiment::DivergedError(std::string(e.what()) + "; no baseline written from diverged trials", e.trials);
         }
       });
     }
     std::vector<nlohmann::ordered_json> summaries;
-    for (const std::string& t : texts) summaries.push_back(parse_replication(t).summary);
+    for (const std::string& t : texts) summaries.push_back(parse_json(t, "a replication's summary.json"));
     const analysis::FigureTable now = analysis::figure_table(summaries);
     if (o->update) {
       const auto b = analysis::make_baseline(yaml, batch_manifest(spec), now);

@@ -3,9 +3,10 @@
 #include <chrono>
 #include <iostream>
 
-#include "analysis/experiment.h"
+#include "experiment/experiment.h"
 #include "analysis/plots.h"
 #include "analysis/report.h"
+#include "analysis/summary_json.h"
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
 #include "apps/diverged.h"
@@ -40,10 +41,13 @@ void add_reproduce_command(CLI::App& app) {
     OutputSet out(o->out, "reproduce", scenarios::to_yaml(requested));
 
     const auto start = std::chrono::steady_clock::now();
-    const analysis::Reproduction r = exit_3_on_divergence(
-        "reproduce", [&] { return analysis::reproduce(requested, o->scripted, o->jobs, !o->no_fit); });
+    const experiment::Reproduction r = exit_3_on_divergence(
+        "reproduce", [&] { return experiment::reproduce(requested, {.agents = o->scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel,
+                                                     .jobs = o->jobs,
+                                                     .fit_robot = !o->no_fit});
+        });
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const analysis::Experiment& e = r.experiment;
+    const experiment::Experiment& e = r.experiment;
     const analysis::Analysis& a = r.analysis;
     const auto& findings = r.findings;
     std::cerr << "dyadsim reproduce: " << e.trials << " trials simulated, " << e.records.size() << " choices in " << seconds
@@ -54,14 +58,14 @@ void add_reproduce_command(CLI::App& app) {
     if (!plots.warning.empty()) std::cerr << "dyadsim reproduce: " << plots.warning << '\n';
 
     write_file_atomic(out / "choices.csv", [&](std::ostream& os) { analysis::write_choices_csv(e.records, a, os); });
-    write_file_atomic(out / "summary.json", [&](std::ostream& os) { os << a.summary.dump(2) << '\n'; });
+    write_file_atomic(out / "summary.json", [&](std::ostream& os) { os << analysis::to_json(a.summary).dump(2) << '\n'; });
     write_file_atomic(out / "report.md", [&](std::ostream& os) { analysis::write_report_md(a.summary, findings, os); });
     write_file_atomic(out / "index.html",
                       [&](std::ostream& os) { analysis::write_report_html(a.summary, findings, plots.images, os); });
     out.commit();
     analysis::write_report_md(a.summary, findings, std::cout);
     if (!e.diverged.empty()) {
-      std::cerr << "dyadsim reproduce: " << analysis::describe_diverged(e.diverged) << " (listed in summary.json)\n";
+      std::cerr << "dyadsim reproduce: " << experiment::describe_diverged(e.diverged) << " (listed in summary.json)\n";
       throw CLI::RuntimeError(3);
     }
   });

@@ -7,7 +7,8 @@
 #include <sstream>
 #include <thread>
 
-#include "analysis/experiment.h"
+#include "experiment/experiment.h"
+#include "analysis/summary_json.h"
 #include "python/bindings.h"
 #include "python/partner.h"
 #include "scenarios/agent_factory.h"
@@ -92,13 +93,14 @@ ReproduceResult reproduce(const Scenario& given, const py::object& jobs_arg, con
   if (fit && !partner.is_none())
     throw py::value_error("fit_robot: fits the paper's robot, which partner= replaces; leave it at None or False");
   const scenarios::PartnerFactory own = partner.is_none() ? scenarios::PartnerFactory{} : partner_factory(partner);
-  std::optional<analysis::Reproduction> run;
+  std::optional<experiment::Reproduction> run;
   {
     py::gil_scoped_release release;
-    run = analysis::reproduce(sc, scripted, jobs, fit, 0, own);
+    run = experiment::reproduce(
+        sc, {.agents = scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel, .jobs = jobs, .fit_robot = fit, .partner = own});
   }
   ReproduceResult r;
-  r.summary = json_value(run->analysis.summary);
+  r.summary = json_value(analysis::to_json(run->analysis.summary));
   r.choices = table_arrays(analysis::choices_table(run->experiment.records, run->analysis));
   std::ostringstream report;
   analysis::write_report_md(run->analysis.summary, run->findings, report);
