@@ -62,8 +62,7 @@ void Human::begin_choice(double seen_cursor, const Screen& screen) {
 void Human::decide_initiative(double t, const Observation& obs) {
   // Partner initiative: its estimated goal has left the centre line, and goes beyond where
   // the subject itself aims (a partner that only follows the subject's own wander is not
-  // taking an initiative). Without information the subject aims where the partner goes, so
-  // then only the centre line counts. (The estimate as felt, without the forward model's
+  // taking an initiative). Without information, only the centre line counts. (The estimate as felt, without the forward model's
   // extrapolation: a velocity estimate amplifies noise, and the BODY part just before the
   // CHOICE leaves speed in it.)
   const double centre = obs.screen->path(t).centre, felt_goal = perception_.partner_goal_felt();
@@ -128,13 +127,11 @@ double Human::aim(double t, const Screen& screen) const {
       return t + traits_.lead < fork_ + screen.choice_geometry().fork_transition ? s * ctx_.x_max
                                                                                 : branch(ahead, side_);
     case HumanState::kWaiting:
-      // Without information the subject has no goal of its own: it goes where it estimates
-      // the partner wants to go (within the branches), so it does not resist a partner who
-      // knows the way. Informed, it holds the centre until it decides.
-      if (side_ == Side::kNone) {
-        const double centre = between_branches(ahead);
-        return centre + std::clamp(perception_.partner_goal_now() - centre, -ctx_.x_max, ctx_.x_max);
-      }
+      // Informed or not, it holds the centre until it decides. Without information it does
+      // not steer by the partner's estimated goal while waiting: that estimate assumes a
+      // partner as stiff as the subject, and against a softer one (the waiting robot) it is
+      // mostly the subject's own hand, which it would then chase (docs/humans.md). The
+      // estimate still tells it when the partner takes the initiative.
       return between_branches(ahead);
     case HumanState::kTrack: break;
   }

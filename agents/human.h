@@ -17,8 +17,8 @@
 //   line), it follows, whatever its highlight: the first to move decides. A follower joins
 //   with a quicker catch-up reach (follow_time) and does not hold the partner back.
 //   Otherwise, at its start time, it leads toward its side with a minimum-jerk movement
-//   (Flash & Hogan 1985). Without information (ONE) it waits longer, aiming where it feels
-//   the partner going, then picks a side. When both have started toward opposite sides it
+//   (Flash & Hogan 1985). Without information (ONE) it waits longer, holding the centre
+//   while it watches for the partner's initiative, then picks a side. When both have started toward opposite sides it
 //   persists, or yields when the force it must push with stays above its yield force for
 //   its yield time (its assertiveness).
 //   ALONE: the initiative process is the dyad's. A subject told it is alone has nobody to

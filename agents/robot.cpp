@@ -76,7 +76,11 @@ double Robot::act(const Observation& obs) {
   const double v_desired =
       (desired_at(screen, obs.time + kVelocityStep) - desired_at(screen, obs.time - kVelocityStep)) /
       (2.0 * kVelocityStep);
-  const double k = state_ == RobotState::kBody ? p_.body_stiffness_N_m : p_.choice_stiffness_N_m;
+  // The CHOICE gains drive its minimum-jerk movement; before it moves (BODY, and waiting
+  // for its start) it holds the path with the lowered BODY gains, so that a human who
+  // takes the initiative can move it (docs/robot.md).
+  const bool moving = state_ != RobotState::kBody && choice_->traj;
+  const double k = moving ? p_.choice_stiffness_N_m : p_.body_stiffness_N_m;
   return controllers::impedance_force({.stiffness = k, .damping = p_.damping_N_s_m}, desired_, v_desired,
                                       obs.hand_position, obs.hand_velocity);
 }

@@ -13,7 +13,8 @@
 //    choice_geometry, from the task). The
 //    robot draws its movement start, N(start_time_mean_s, start_time_sd_s) clamped at 0,
 //    from the CHOICE start; its side is its highlight, or (ONE, uninformed) a fair coin
-//    with one_extra_delay_s added to the start. It waits, holding the path.
+//    with one_extra_delay_s added to the start. It waits, holding the path with its
+//    BODY gains (a human can move it); its CHOICE gains drive its movement.
 //  - Human initiative: if, before its start, the cursor leaves its CHOICE-start position by
 //    more than initiative_fraction of the distance to the branch it heads for, the robot
 //    becomes a follower. Same side: its plan is unchanged (it still starts at its drawn

@@ -82,8 +82,10 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
   f.leader_mean_s = s.mean;
   f.leader_sd_s = s.sd;
   f.movement_time_s = median(reaches);
-  f.onset_offset_s = u_start * f.movement_time_s;
-  f.start_time_mean_s = std::max(0.0, f.leader_mean_s - f.onset_offset_s);
+  // The paper's "starting time" is the crossing of X_TH (its Fig. of the First Crossing
+  // parameter), and its robot's trajectory starts at a time drawn "based on the average and
+  // standard deviation of the human behavior data": the leaders' crossing times, as they are.
+  f.start_time_mean_s = f.leader_mean_s;
   f.start_time_sd_s = f.leader_sd_s;
   f.choice_stiffness_N_m = sc.humans["stiffness"].mean;
   f.body_stiffness_N_m = sc.robot.body_stiffness_N_m;

@@ -18,8 +18,8 @@ namespace dyadsim::analysis {
 //    completion threshold (90 % of X_MAX), is the part of a minimum-jerk reach between the
 //    two fractions; the robot's movement time is the median over the leaders (a median: a
 //    leader held back in a conflict reaches late, and is no measure of a reach);
-//  - start time: the leaders' crossing times, mean and SD, the onset set earlier by the time
-//    the fitted minimum-jerk reach takes to cover X_TH;
+//  - start time: the leaders' crossing times, mean and SD, as the paper's "starting time"
+//    (the crossing of X_TH); the robot's trajectory starts at a draw from them;
 //  - BODY stiffness: the one at which the robot alone tracks BODY with the error of the
 //    humans alone (the paper's "not too perfect to be human"), searched by bisection on
 //    short robot-alone BODY runs of this replication (robot_body_rms);
@@ -31,7 +31,6 @@ struct RobotFit {
   double leader_mean_s = 0.0, leader_sd_s = 0.0;
   int reaches = 0;                   // leaders the movement time came from
   double movement_time_s = 0.0;      // the robot's fitted movement time
-  double onset_offset_s = 0.0;       // subtracted from the crossing mean
   double start_time_mean_s = 0.0, start_time_sd_s = 0.0;  // the robot's fitted parameters
   double choice_stiffness_N_m = 0.0;
   double alone_body_rms_m = 0.0;     // the humans' ALONE BODY error, the target

@@ -53,20 +53,20 @@ struct RobotFitField {
   int RobotFit::*count;
   double RobotFit::*real;
 };
-constexpr std::array<RobotFitField, 12> kRobotFitFields = {{
+// (Sized by its rows: a fixed size would leave a null row when one is removed.)
+constexpr RobotFitField kRobotFitFields[] = {
     {"from_hfop_leaders", &RobotFit::n, nullptr},
     {"leader_start_mean_s", nullptr, &RobotFit::leader_mean_s},
     {"leader_start_sd_s", nullptr, &RobotFit::leader_sd_s},
     {"reaches", &RobotFit::reaches, nullptr},
     {"movement_time_s", nullptr, &RobotFit::movement_time_s},
-    {"onset_offset_s", nullptr, &RobotFit::onset_offset_s},
     {"start_time_mean_s", nullptr, &RobotFit::start_time_mean_s},
     {"start_time_sd_s", nullptr, &RobotFit::start_time_sd_s},
     {"choice_stiffness_N_m", nullptr, &RobotFit::choice_stiffness_N_m},
     {"alone_body_rms_m", nullptr, &RobotFit::alone_body_rms_m},
     {"body_rms_m", nullptr, &RobotFit::body_rms_m},
     {"body_stiffness_N_m", nullptr, &RobotFit::body_stiffness_N_m},
-}};
+};
 
 ordered_json robot_fit_json(const RobotFit& f) {
   ordered_json j = ordered_json::object();

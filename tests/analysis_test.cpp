@@ -136,9 +136,10 @@ ChoiceRecord min_jerk_leader(double onset, double T) {
   return r;
 }
 
-TEST(RobotFit, MovementTimeAndOnsetOfMinimumJerkLeadersAreRecovered) {
+TEST(RobotFit, MovementTimeAndStartTimeOfMinimumJerkLeadersAreRecovered) {
   // Leaders reaching in 0.5 s (three of them) and one held back in a conflict (1.5 s):
-  // the median is the reach, and the onset is the crossing time less u(30 %)·T.
+  // the median is the reach, and the robot's start time is the leaders' crossing time,
+  // the paper's "starting time" (not their onset).
   scenarios::Scenario sc;
   std::vector<ChoiceRecord> records;
   for (double onset : {0.6, 0.7, 0.8}) records.push_back(min_jerk_leader(onset, 0.5));
@@ -148,11 +149,11 @@ TEST(RobotFit, MovementTimeAndOnsetOfMinimumJerkLeadersAreRecovered) {
   EXPECT_EQ(f.reaches, 4);
   // One tick of quantization at each threshold, over u(90 %) − u(30 %) ≈ 0.3 of the reach.
   EXPECT_NEAR(f.movement_time_s, 0.5, 2 * kDt / 0.3);
-  // s(u) = 10u³ − 15u⁴ + 6u⁵ = 0.3 at u = 0.3898.
-  EXPECT_NEAR(f.onset_offset_s, 0.3898 * f.movement_time_s, 1e-3);
-  const double crossing_mean = (3 * 0.3898 * 0.5 + 0.3898 * 1.5) / 4 + 0.7;  // the onsets average 0.7 s
+  // s(u) = 10u³ − 15u⁴ + 6u⁵ = 0.3 at u = 0.3898; the onsets average 0.7 s.
+  const double crossing_mean = (3 * 0.3898 * 0.5 + 0.3898 * 1.5) / 4 + 0.7;
   EXPECT_NEAR(f.leader_mean_s, crossing_mean, 2 * kDt);
-  EXPECT_NEAR(f.start_time_mean_s, f.leader_mean_s - f.onset_offset_s, 1e-12);
+  EXPECT_NEAR(f.start_time_mean_s, crossing_mean, 2 * kDt);
+  EXPECT_DOUBLE_EQ(f.start_time_sd_s, f.leader_sd_s);
   // An uninformed leader is not a sample of the informed start.
   records[0].told = {0, 0};
   EXPECT_EQ(fit_robot(records, {}, sc, 0).n, 3);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "agents/delay_line.h"
+#include "agents/human_perception.h"
 #include "agents/population.h"
 #include "scenarios/agent_factory.h"
 #include "scenarios/protocol.h"
@@ -145,9 +146,30 @@ TEST(Human, SeesTheCursorExactlyOneVisualDelayLate) {
   EXPECT_EQ(first_difference(a, b), step + 120);
 }
 
-TEST(Human, FeelsTheHandleForceExactlyOneHapticDelayLate) {
-  // Waiting at a choice without information, the subject follows a push it feels: the
-  // push at tick 1500 changes what it does exactly one haptic delay later, not before.
+TEST(HumanPerception, FeelsTheHandleForceExactlyOneHapticDelayLate) {
+  // A push on the handle at tick 1500 moves the partner's estimated goal exactly one
+  // haptic delay later, not before.
+  HumanTraits tr;
+  tr.haptic_delay = 0.07;
+  tr.force_acuity = 0.0;  // no perceptual noise: the estimate moves only with the push
+  ForkScreen screen(Side::kNone);
+  HumanPerception a(tr, 0.025, kDt), b(tr, 0.025, kDt);
+  sim::Stream ra({.seed = 7, .purpose = sim::StreamPurpose::kTest}), rb = ra;
+  const int push = 1500;
+  int first = -1;
+  for (int k = 1; k <= 2000 && first < 0; ++k) {
+    const double t = k * kDt;
+    screen.set_now(t);
+    a.sense({.time = t, .handle_force = 0.0, .screen = &screen}, false, ra);
+    b.sense({.time = t, .handle_force = k >= push ? -2.0 : 0.0, .screen = &screen}, false, rb);
+    if (a.partner_goal_felt() != b.partner_goal_felt()) first = k;
+  }
+  EXPECT_EQ(first, push + 70);
+}
+
+TEST(Human, FollowsAPushOnlyAfterFeelingIt) {
+  // Waiting at a choice without information, the subject follows a push it feels, and
+  // nothing it does changes before the push has come through the haptic delay.
   HumanTraits tr;
   tr.haptic_delay = 0.07;
   tr.start_mean = 1.4;  // its own start is long after the push
@@ -155,7 +177,7 @@ TEST(Human, FeelsTheHandleForceExactlyOneHapticDelayLate) {
   const int push = 1500;
   const SubjectRun a = run_subject(tr, Side::kNone, 2000, still, still);
   const SubjectRun b = run_subject(tr, Side::kNone, 2000, still, [&](double t) { return t >= push * kDt - 1e-9 ? -2.0 : 0.0; });
-  EXPECT_EQ(first_difference(a, b), push + 70);
+  EXPECT_GE(first_difference(a, b), push + 70);
   EXPECT_EQ(b.mode, "following");
   EXPECT_EQ(a.mode, "waiting");
 }
@@ -192,21 +214,19 @@ TEST(Human, OnceItHasStartedItInsistsAgainstAPartnerGoingTheOtherWay) {
   EXPECT_GT(r.force.back(), 0.0);
 }
 
-TEST(Human, WithoutInformationItGoesWhereItFeelsThePartnerGoingInsteadOfResisting) {
+TEST(Human, WaitingItHoldsTheCentreInformedOrNot) {
   // A partner's pull too small to count as an initiative (goal 2.4 mm off, under the
-  // 6.25 mm of detect_fraction): informed, the subject aims at the centre, where the still
-  // handle is, and pushes nothing; uninformed, it aims at the estimated goal, and pushes
-  // toward it.
+  // 6.25 mm of detect_fraction): informed or not, the subject waits at the centre, where
+  // the still handle is, and pushes nothing; a pull that is an initiative makes both follow.
   HumanTraits tr = starting_at(1.4);
   tr.noise_floor = tr.noise_fraction = tr.intent_noise = 0.0;
   auto small_pull = [](double t) { return t > 1.5 ? -0.6 : 0.0; };  // N: goal 0.6 / 250 = 2.4 mm
-  const SubjectRun informed = run_subject(tr, Side::kRight, 1900, still, small_pull);
-  const SubjectRun uninformed = run_subject(tr, Side::kNone, 1900, still, small_pull);
-  EXPECT_EQ(informed.mode, "waiting");
-  EXPECT_EQ(uninformed.mode, "waiting");
-  // On a still handle the force is the subject's own pull toward where it aims.
-  EXPECT_NEAR(informed.force.back(), 0.0, 0.05);  // aims at the centre, where the handle is
-  EXPECT_GT(uninformed.force.back(), 0.4);        // aims at the partner's goal, to the right
+  for (Side told : {Side::kRight, Side::kNone}) {
+    const SubjectRun r = run_subject(tr, told, 1900, still, small_pull);
+    EXPECT_EQ(r.mode, "waiting");
+    EXPECT_NEAR(r.force.back(), 0.0, 0.05);
+    EXPECT_EQ(run_subject(tr, told, 1900, still, pulls(+1)).mode, "following");
+  }
 }
 
 using test::short_scenario;

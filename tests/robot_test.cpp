@@ -106,6 +106,37 @@ TEST(Robot, EntersTheChoiceOneSecondBeforeTheFork) {
   EXPECT_TRUE(h.robot.informed());
 }
 
+// Waiting, it holds the path with its lowered BODY gains, so that a human who takes the
+// initiative can move it the paper's 30 %; its minimum-jerk movement has the CHOICE gains.
+TEST(Robot, HoldsThePathWithItsBodyGainsUntilItMoves) {
+  RobotParams p;
+  p.body_stiffness_N_m = 5.0;
+  p.choice_stiffness_N_m = 250.0;
+  p.start_time_mean_s = 0.5;
+  p.start_time_sd_s = 0.0;
+  Harness h(Side::kRight, 1, p);
+  // The force it answers a hand held `off` from its set point with (a copy answers, so
+  // the run goes on untouched).
+  const auto stiffness_felt = [&h](double off) {
+    Robot probe = h.robot;
+    const double t = h.time(), x = h.robot.desired_position() + off;
+    h.screen.set_now(t);
+    const double f = probe.act({.time = t, .cursor = x, .hand_position = x, .hand_velocity = 0.0,
+                                .handle_force = 0.0, .screen = &h.screen});
+    return -(f - probe.act({.time = t, .cursor = x - off, .hand_position = x - off, .hand_velocity = 0.0,
+                            .handle_force = 0.0, .screen = &h.screen})) / off;
+  };
+  h.run_until(1.0);
+  EXPECT_NEAR(stiffness_felt(0.004), 5.0, 0.05);  // BODY
+  h.run_until_state(RobotState::kWaiting);
+  h.run_until(h.robot.choice_start() + 0.25);
+  ASSERT_EQ(h.robot.state(), RobotState::kWaiting);
+  EXPECT_NEAR(stiffness_felt(0.004), 5.0, 0.05);  // waiting for its start
+  h.run_until_state(RobotState::kLeader);
+  h.step();
+  EXPECT_NEAR(stiffness_felt(0.004), 250.0, 2.5);  // moving
+}
+
 TEST(Robot, LeadsAtItsStartTimeWithoutHumanInitiative) {
   Harness h(Side::kLeft);
   h.run_until_state(RobotState::kLeader);
