@@ -157,8 +157,7 @@ void add_render_command(CLI::App& app) {
     j["overlay"] = request.params.overlay;
     for (int h : summary.handles) {
       j["panels"].push_back({{"handle", h},
-                             {"role", log.topology.roles[static_cast<std::size_t>(h)] == controllers::Role::kRobot
-                                          ? "robot" : "human"},
+                             {"role", controllers::to_string(log.topology.roles[static_cast<std::size_t>(h)])},
                              {"info_slot", scenarios::info_slot(spec.condition, h)}});
     }
     if (video) {

@@ -2,6 +2,8 @@
 
 namespace dyadsim::controllers {
 
+std::string_view to_string(Role r) { return r == Role::kRobot ? "robot" : "human"; }
+
 std::string_view to_string(Condition c) {
   switch (c) {
     case Condition::kHfop: return "HFOP";

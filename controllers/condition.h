@@ -27,6 +27,7 @@ std::string_view to_string(Condition c);  // "HFOP", "HRP", "ALONE", "ROBOT_ALON
 std::optional<Condition> condition_from_string(std::string_view s);
 
 enum class Role { kHuman, kRobot };
+std::string_view to_string(Role r);  // "human", "robot"
 
 // A virtual object and the handles tied to it.
 struct Group {

@@ -149,10 +149,11 @@ ProbeResult run_probe(const sim::RigParams& rig_params, const ControlParams& con
 
 void write_probe_csv(const ProbeResult& r, std::ostream& os) {
   const sim::Layout l = r.topology.layout;
-  os << "time";
+  // samples.csv's names for the same quantities, with their units (docs/data.md).
+  os << "time_s";
   for (int h = 0; h < l.handles; ++h)
-    os << ",h" << h << "_position,h" << h << "_velocity,h" << h << "_force,h" << h << "_motor_torque";
-  for (int o = 0; o < l.objects; ++o) os << ",obj" << o << "_position,obj" << o << "_velocity";
+    os << ",h" << h << "_position_m,h" << h << "_velocity_m_s,h" << h << "_finger_force_N,h" << h << "_motor_torque_N_m";
+  for (int o = 0; o < l.objects; ++o) os << ",obj" << o << "_position_m,obj" << o << "_velocity_m_s";
   os << '\n';
   // Shortest round-trip formatting: byte-identical files for identical runs.
   char buf[32];

@@ -57,7 +57,7 @@ struct ProbeResult {
 
 ProbeResult run_probe(const sim::RigParams& rig, const ControlParams& control, const ProbeSpec& spec);
 
-// Writes the samples as CSV: time, then per handle and object its columns.
+// Writes the samples as CSV: time_s, then per handle and object its columns (docs/data.md).
 void write_probe_csv(const ProbeResult& r, std::ostream& os);
 
 }  // namespace dyadsim::controllers

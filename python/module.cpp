@@ -1,6 +1,8 @@
 // The dyadsim module: scenarios, trials and reproduce from Python (docs/python.md).
 #include <pybind11/numpy.h>
 
+#include <cmath>
+
 #include "analysis/experiment.h"
 #include "python/bindings.h"
 #include "scenarios/scenario.h"
@@ -41,10 +43,18 @@ py::list table_rows(const scenarios::Table& table) {
   py::list rows;
   for (std::size_t r = 0; r < table.rows; ++r) {
     py::dict row;
-    for (const Column& c : table.columns) {
-      if (c.type == Column::Type::kReal) row[py::str(c.name)] = c.real(r);
-      else if (c.type == Column::Type::kInteger) row[py::str(c.name)] = c.integer(r);
-      else row[py::str(c.name)] = py::str(std::string(c.text(r)));
+    for (const Column& c : table.columns) {  // a missing value (NA in the file) is None
+      const py::str name(c.name);
+      if (c.type == Column::Type::kReal) {
+        const double v = c.real(r);
+        row[name] = std::isnan(v) ? py::object(py::none()) : py::float_(v);
+      } else if (c.type == Column::Type::kInteger) {
+        const std::int64_t v = c.integer(r);
+        row[name] = c.missing == v ? py::object(py::none()) : py::int_(v);
+      } else {
+        const std::string_view v = c.text(r);
+        row[name] = v.empty() ? py::object(py::none()) : py::str(v.data(), v.size());
+      }
     }
     rows.append(row);
   }

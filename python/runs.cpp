@@ -76,7 +76,7 @@ TrialResult run_trial(const Scenario& given, const std::string& condition, const
   r.json = py::module_::import("json").attr("loads")(json.str());
   r.diagnostics = r.json["diagnostics"];
   for (int h = 0; h < log.topology.layout.handles; ++h)
-    r.roles.append(log.topology.roles[h] == controllers::Role::kRobot ? "robot" : "human");
+    r.roles.append(std::string(controllers::to_string(log.topology.roles[h])));
   return r;
 }
 
@@ -112,7 +112,7 @@ ReproduceResult reproduce(const Scenario& given, const py::object& jobs_arg, con
 void bind_runs(py::module_& m) {
   py::class_<TrialResult>(m, "TrialResult", "One trial: what dyadsim trial --samples writes, as Python objects.")
       .def_readonly("samples", &TrialResult::samples, "samples.csv: {column: numpy array}, 1 kHz (None if samples=False)")
-      .def_readonly("events", &TrialResult::events, "events.csv: a list of {time, kind, choice, handle, detail}")
+      .def_readonly("events", &TrialResult::events, "events.csv: a list of {tick, time_s, kind, choice, handle, decision_type, from, to, cause}, None where the file has NA")
       .def_readonly("diagnostics", &TrialResult::diagnostics, "trial.json's diagnostics")
       .def_readonly("json", &TrialResult::json, "trial.json")
       .def_readonly("roles", &TrialResult::roles, "'human' or 'robot', per handle")

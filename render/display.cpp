@@ -189,10 +189,8 @@ std::vector<Panel> split_panels(int width, int height, int count) {
 ModeTimeline::ModeTimeline(const std::vector<scenarios::TrialEvent>& events, int handle) {
   for (const scenarios::TrialEvent& e : events) {
     if (e.kind != "mode" || e.handle != handle) continue;
-    const std::size_t arrow = e.detail.find("->");
-    if (arrow == std::string::npos) continue;
-    if (changes_.empty()) initial_ = e.detail.substr(0, arrow);
-    changes_.emplace_back(e.time, e.detail.substr(arrow + 2));
+    if (changes_.empty()) initial_ = e.from;
+    changes_.emplace_back(e.time, e.to);
   }
 }
 

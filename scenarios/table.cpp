@@ -6,12 +6,20 @@
 
 namespace dyadsim::scenarios {
 
+double tick_time(std::int64_t tick, double dt) {
+  const double per_second = std::round(1.0 / dt);
+  if (per_second >= 1.0 && std::abs(per_second * dt - 1.0) < 1e-12) return static_cast<double>(tick) / per_second;
+  return static_cast<double>(tick) * dt;
+}
+
 void Table::add_real(std::string name, std::function<double(std::size_t)> f) {
   columns.push_back({.name = std::move(name), .type = Column::Type::kReal, .real = std::move(f)});
 }
 
-void Table::add_integer(std::string name, std::function<std::int64_t(std::size_t)> f) {
-  columns.push_back({.name = std::move(name), .type = Column::Type::kInteger, .integer = std::move(f)});
+void Table::add_integer(std::string name, std::function<std::int64_t(std::size_t)> f,
+                        std::optional<std::int64_t> missing) {
+  columns.push_back(
+      {.name = std::move(name), .type = Column::Type::kInteger, .missing = missing, .integer = std::move(f)});
 }
 
 void Table::add_text(std::string name, std::function<std::string_view(std::size_t)> f) {
@@ -21,47 +29,70 @@ void Table::add_text(std::string name, std::function<std::string_view(std::size_
 namespace {
 
 // RFC 4180: a cell holding a comma, a quote or a line break is quoted, its quotes doubled
-// (events.csv's detail reads "track->waiting (choice ahead, informed)").
-void write_text(std::ostream& os, std::string_view v) {
+// (events.csv's cause reads "choice ahead, informed").
+void put_text(std::string& out, std::string_view v) {
   if (v.find_first_of(",\"\r\n") == std::string_view::npos) {
-    os << v;
+    out += v;
     return;
   }
-  os << '"';
+  out += '"';
   for (char ch : v) {
-    if (ch == '"') os << '"';
-    os << ch;
+    if (ch == '"') out += '"';
+    out += ch;
   }
-  os << '"';
+  out += '"';
+}
+
+template <class T>
+void put_number(std::string& out, T v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form for doubles
+  out.append(buf, res.ptr);
 }
 
 }  // namespace
 
 void write_csv(const Table& table, std::ostream& os, std::string_view nan_text) {
-  for (std::size_t c = 0; c < table.columns.size(); ++c) os << (c ? "," : "") << table.columns[c].name;
-  os << '\n';
-  char buf[32];
+  constexpr std::size_t kFlush = 64 * 1024;
+  std::string out;
+  out.reserve(kFlush + 4096);
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    if (c) out += ',';
+    out += table.columns[c].name;
+  }
+  out += '\n';
   for (std::size_t r = 0; r < table.rows; ++r) {
     for (std::size_t c = 0; c < table.columns.size(); ++c) {
-      if (c) os << ',';
+      if (c) out += ',';
       const Column& col = table.columns[c];
       switch (col.type) {
         case Column::Type::kReal: {
           const double v = col.real(r);
-          if (std::isnan(v) && !nan_text.empty()) {
-            os << nan_text;
-          } else {
-            const auto res = std::to_chars(buf, buf + sizeof buf, v);
-            os.write(buf, res.ptr - buf);
-          }
+          if (std::isnan(v)) out += nan_text;
+          else put_number(out, v);
           break;
         }
-        case Column::Type::kInteger: os << col.integer(r); break;
-        case Column::Type::kText: write_text(os, col.text(r)); break;
+        case Column::Type::kInteger: {
+          const std::int64_t v = col.integer(r);
+          if (col.missing == v) out += nan_text;
+          else put_number(out, v);
+          break;
+        }
+        case Column::Type::kText: {
+          const std::string_view v = col.text(r);
+          if (v.empty()) out += nan_text;
+          else put_text(out, v);
+          break;
+        }
       }
     }
-    os << '\n';
+    out += '\n';
+    if (out.size() >= kFlush) {
+      os.write(out.data(), static_cast<std::streamsize>(out.size()));
+      out.clear();
+    }
   }
+  os.write(out.data(), static_cast<std::streamsize>(out.size()));
 }
 
 }  // namespace dyadsim::scenarios

@@ -7,16 +7,27 @@
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace dyadsim::scenarios {
 
+// The one missing-value token of every file dyadsim writes (docs/data.md).
+inline constexpr std::string_view kMissing = "NA";
+
+// Row `tick`'s time in s at period dt, rounded as the tick is: tick / rows-per-second when
+// dt divides a second (2725 ticks of 1 ms are 2.725 s, not 2.7249999999999996), else tick * dt.
+double tick_time(std::int64_t tick, double dt);
+
 struct Column {
   enum class Type { kReal, kInteger, kText };
   std::string name;
   Type type = Type::kReal;
+  // An integer column's value that means "none" (a choice index of -1 outside a choice),
+  // written as kMissing. Reals write NaN, texts the empty string, as kMissing.
+  std::optional<std::int64_t> missing;
   // The cell of a row; only the one of `type` is set.
   std::function<double(std::size_t)> real;
   std::function<std::int64_t(std::size_t)> integer;
@@ -28,14 +39,15 @@ struct Table {
   std::vector<Column> columns;
 
   void add_real(std::string name, std::function<double(std::size_t)> f);
-  void add_integer(std::string name, std::function<std::int64_t(std::size_t)> f);
+  void add_integer(std::string name, std::function<std::int64_t(std::size_t)> f,
+                   std::optional<std::int64_t> missing = std::nullopt);
   void add_text(std::string name, std::function<std::string_view(std::size_t)> f);
 };
 
 // The header, then one line per row. Reals in the shortest form that reads back to the
-// same double; a NaN as `nan_text` when given, else as that form writes it ("nan"). Text
-// quoted as RFC 4180 has it when it holds a comma, a quote or a line break, so any CSV
-// reader (Python's csv, pandas, R) reads the file as it is.
-void write_csv(const Table& table, std::ostream& os, std::string_view nan_text = {});
+// same double; a missing value (above) as `nan_text`. Text quoted as RFC 4180 has it when
+// it holds a comma, a quote or a line break, so any CSV reader (Python's csv, pandas, R)
+// reads the file as it is. Written through a buffer: one stream write per 64 KiB.
+void write_csv(const Table& table, std::ostream& os, std::string_view nan_text = kMissing);
 
 }  // namespace dyadsim::scenarios

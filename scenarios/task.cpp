@@ -1,5 +1,7 @@
 #include "scenarios/task.h"
 
+#include "scenarios/table.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -337,32 +339,26 @@ void write_path_csv(const Task& task, double dt, std::ostream& out) {
   // whichever way the division rounds.
   const auto rows =
       static_cast<long long>(std::ceil(task.params().trial_duration / dt - 1e-9));
-  out << "t,centre,left,right,kind,choice,decision_type,highlight_0,highlight_1\n";
-  std::string line;
-  for (long long i = 0; i < rows; ++i) {
-    const double t = static_cast<double>(i) * dt;
-    const PathPoint p = task.at(t);
-    line.clear();
-    line += format_number(t);
-    line += ',';
-    line += format_number(p.centre);
-    line += ',';
-    line += format_number(p.left);
-    line += ',';
-    line += format_number(p.right);
-    line += ',';
-    line += to_string(p.kind);
-    line += ',';
-    line += std::to_string(p.choice);
-    line += ',';
-    if (p.choice >= 0) line += to_string(task.choices()[static_cast<std::size_t>(p.choice)].type);
-    line += ',';
-    line += to_string(task.highlight(0, t));
-    line += ',';
-    line += to_string(task.highlight(1, t));
-    line += '\n';
-    out << line;
-  }
+  // The same names as samples.csv for the same things (docs/data.md).
+  Table t;
+  t.rows = static_cast<std::size_t>(rows);
+  auto time = [dt](std::size_t r) { return tick_time(static_cast<std::int64_t>(r), dt); };
+  auto at = [&task, time](std::size_t r) { return task.at(time(r)); };
+  t.add_real("time_s", time);
+  // + 0.0: a centre of -0 reads 0, as it always has in this file.
+  t.add_real("path_centre_m", [at](std::size_t r) { return at(r).centre + 0.0; });
+  t.add_real("path_left_m", [at](std::size_t r) { return at(r).left + 0.0; });
+  t.add_real("path_right_m", [at](std::size_t r) { return at(r).right + 0.0; });
+  t.add_text("segment", [at](std::size_t r) { return to_string(at(r).kind); });
+  t.add_integer("choice", [at](std::size_t r) { return at(r).choice; }, -1);
+  t.add_text("decision_type", [&task, at](std::size_t r) -> std::string_view {
+    const int c = at(r).choice;
+    return c < 0 ? std::string_view{} : to_string(task.choices()[static_cast<std::size_t>(c)].type);
+  });
+  for (int slot = 0; slot < 2; ++slot)
+    t.add_text("h" + std::to_string(slot) + "_highlight",
+               [&task, time, slot](std::size_t r) { return to_string(task.highlight(slot, time(r))); });
+  write_csv(t, out);
 }
 
 }  // namespace dyadsim::scenarios

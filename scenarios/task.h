@@ -172,9 +172,10 @@ class Task {
 };
 
 // Samples the path at t = i·dt for every i with t < trial_duration, one CSV row each:
-//   t,centre,left,right,kind,choice,decision_type,highlight_0,highlight_1
-// decision_type is empty outside CHOICE parts. Numbers are printed in the shortest form
-// that round-trips (std::to_chars), so a seed always gives byte-identical files.
+//   time_s,path_centre_m,path_left_m,path_right_m,segment,choice,decision_type,h0_highlight,h1_highlight
+// choice and decision_type are NA outside CHOICE parts (docs/data.md). Numbers are printed
+// in the shortest form that round-trips (std::to_chars), so a seed always gives
+// byte-identical files.
 // Throws std::invalid_argument unless dt > 0 and finite.
 void write_path_csv(const Task& task, double dt, std::ostream& out);
 

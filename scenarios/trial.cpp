@@ -14,15 +14,27 @@ AgentFactory scripted_agents() {
   };
 }
 
+std::string TrialEvent::detail() const {
+  if (!decision_type.empty()) return decision_type;
+  if (from.empty() && to.empty()) return cause;
+  std::string d = from + "->" + to;
+  if (!cause.empty()) d.append(" (").append(cause).append(")");
+  return d;
+}
+
 namespace {
 
 // The task's structure as events, up to time `until`.
-void add_task_events(const Task& task, double until, std::vector<TrialEvent>& out) {
+void add_task_events(const Task& task, double until, double dt, std::vector<TrialEvent>& out) {
+  auto add = [&](double t, const char* kind, const Choice& c) {
+    if (t <= until)
+      out.push_back({.time = t, .tick = std::llround(t / dt), .kind = kind, .choice = c.index,
+                     .decision_type = std::string(to_string(c.type))});
+  };
   for (const Choice& c : task.choices()) {
-    const std::string type(to_string(c.type));
-    if (c.start <= until) out.push_back({c.start, "choice_start", c.index, -1, type});
-    if (c.fork <= until) out.push_back({c.fork, "fork", c.index, -1, type});
-    if (c.end <= until) out.push_back({c.end, "choice_end", c.index, -1, type});
+    add(c.start, "choice_start", c);
+    add(c.fork, "fork", c);
+    add(c.end, "choice_end", c);
   }
 }
 
@@ -43,6 +55,7 @@ TrialRunner::TrialRunner(const Scenario& sc, const TrialSpec& spec, const AgentF
                          const TrialOptions& options)
     : dt_(sc.rig.control_dt), keep_samples_(options.keep_samples) {
   log_.spec = spec;
+  log_.dt = dt_;
   const Task& task = log_.task.emplace(Task::generate(sc.task, spec.key(sim::StreamPurpose::kTask)));
   loop_ = std::make_unique<controllers::ClosedLoop>(sc.rig, sc.control, spec.condition,
                                                     spec.key(sim::StreamPurpose::kForceSensorNoise));
@@ -84,10 +97,8 @@ bool TrialRunner::step() {
     const std::string_view mode = agents_[h]->mode();
     if (mode != modes_[h] || agents_[h]->transitions() != transitions_[h]) {
       transitions_[h] = agents_[h]->transitions();
-      std::string detail = modes_[h] + "->" + std::string(mode);
-      if (const std::string_view cause = agents_[h]->transition_cause(); !cause.empty())
-        detail.append(" (").append(cause).append(")");
-      agent_events_.push_back({t, "mode", -1, h, std::move(detail)});
+      agent_events_.push_back({.time = t, .tick = tick_, .kind = "mode", .handle = h, .from = modes_[h],
+                               .to = std::string(mode), .cause = std::string(agents_[h]->transition_cause())});
       modes_[h] = mode;
     }
   }
@@ -95,6 +106,7 @@ bool TrialRunner::step() {
   ++tick_;
   if (keep_samples_ && ok) {
     TrialSample s;
+    s.tick = tick_;
     s.time = loop_->time();
     for (int h = 0; h < handles; ++h) {
       const sim::HandleTruth hand = loop_->rig().handle(h);
@@ -145,11 +157,12 @@ void TrialRunner::restore(const Snapshot& s) {
 TrialLog TrialRunner::finish() {
   log_.duration = loop_->time();
   log_.diagnostics = loop_->diagnostics();
-  add_task_events(*log_.task, log_.duration, log_.events);
+  add_task_events(*log_.task, log_.duration, dt_, log_.events);
   log_.events.insert(log_.events.end(), agent_events_.begin(), agent_events_.end());
   if (!log_.ok())
-    log_.events.push_back({log_.diagnostics.time, log_.diagnostics.diverged ? "diverged" : "saturated", -1, -1,
-                           log_.diagnostics.what});
+    log_.events.push_back({.time = log_.diagnostics.time, .tick = std::llround(log_.diagnostics.time / dt_),
+                           .kind = log_.diagnostics.diverged ? "diverged" : "saturated",
+                           .cause = log_.diagnostics.what});
   std::stable_sort(log_.events.begin(), log_.events.end(),
                    [](const TrialEvent& a, const TrialEvent& b) { return a.time < b.time; });
   return std::move(log_);

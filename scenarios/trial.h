@@ -6,6 +6,7 @@
 // and a divergence if one happens. A diverged trial is reported, never scored.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -30,6 +31,7 @@ using AgentFactory = std::function<std::unique_ptr<agents::Agent>(
 AgentFactory scripted_agents();
 
 struct TrialSample {
+  std::int64_t tick = 0;  // ticks done: this row is the state after tick `tick`
   double time = 0.0;  // s, end of the tick
   std::array<double, sim::kMaxHandles> position{};      // m, handle tip (truth)
   std::array<double, sim::kMaxHandles> velocity{};      // m/s
@@ -43,17 +45,24 @@ struct TrialSample {
 };
 
 struct TrialEvent {
-  double time = 0.0;    // s
-  std::string kind;     // choice_start, fork, choice_end, mode, diverged, saturated
-  int choice = -1;      // choice index, or -1
-  int handle = -1;      // agent's handle, or -1
-  std::string detail;   // e.g. "SAME", "track->fork-highlight", a divergence message
+  double time = 0.0;          // s
+  std::int64_t tick = 0;      // the tick nearest `time`: joins samples.csv's `tick`
+  std::string kind;           // choice_start, fork, choice_end, mode, diverged, saturated
+  int choice = -1;            // choice index, or -1
+  int handle = -1;            // agent's handle, or -1
+  std::string decision_type;  // choice events: SAME, ONE, OPPO; else empty
+  std::string from, to;       // mode events: the agent's mode before and after; else empty
+  std::string cause;          // mode: why it changed (may be empty); diverged, saturated: the message
+  // One line for people and tests: "SAME", "track->fork-highlight (cause)", the message.
+  std::string detail() const;
 };
+
 
 struct TrialLog {
   TrialSpec spec;
   std::optional<Task> task;  // the trial's task (always set by run_trial)
   controllers::Topology topology;
+  double dt = 0.001;      // s, the control tick
   double duration = 0.0;  // s simulated
   std::vector<TrialEvent> events;   // in time order
   std::vector<TrialSample> samples; // every tick, when asked for

@@ -8,35 +8,50 @@
 
 namespace dyadsim::scenarios {
 
+namespace {
+
+// `tick` and `time_s`, the first two columns of events.csv and samples.csv.
+template <class Row>
+void add_time_columns(Table& t, const std::vector<Row>& rows, double dt) {
+  t.rows = rows.size();
+  t.add_integer("tick", [&rows](std::size_t r) { return rows[r].tick; });
+  t.add_real("time_s", [&rows, dt](std::size_t r) { return tick_time(rows[r].tick, dt); });
+}
+
+}  // namespace
+
 Table events_table(const TrialLog& log) {
   const std::vector<TrialEvent>& ev = log.events;
   Table t;
-  t.rows = ev.size();
-  t.add_real("time", [&ev](std::size_t r) { return ev[r].time; });
+  add_time_columns(t, ev, log.dt);
   t.add_text("kind", [&ev](std::size_t r) -> std::string_view { return ev[r].kind; });
-  t.add_integer("choice", [&ev](std::size_t r) { return ev[r].choice; });
-  t.add_integer("handle", [&ev](std::size_t r) { return ev[r].handle; });
-  t.add_text("detail", [&ev](std::size_t r) -> std::string_view { return ev[r].detail; });
+  t.add_integer("choice", [&ev](std::size_t r) { return ev[r].choice; }, -1);
+  t.add_integer("handle", [&ev](std::size_t r) { return ev[r].handle; }, -1);
+  t.add_text("decision_type", [&ev](std::size_t r) -> std::string_view { return ev[r].decision_type; });
+  t.add_text("from", [&ev](std::size_t r) -> std::string_view { return ev[r].from; });
+  t.add_text("to", [&ev](std::size_t r) -> std::string_view { return ev[r].to; });
+  t.add_text("cause", [&ev](std::size_t r) -> std::string_view { return ev[r].cause; });
   return t;
 }
 
 Table samples_table(const TrialLog& log) {
   const std::vector<TrialSample>& s = log.samples;
   Table t;
-  t.rows = s.size();
-  t.add_real("time", [&s](std::size_t r) { return s[r].time; });
-  t.add_real("path_centre", [&s](std::size_t r) { return s[r].path.centre; });
-  t.add_real("path_left", [&s](std::size_t r) { return s[r].path.left; });
-  t.add_real("path_right", [&s](std::size_t r) { return s[r].path.right; });
-  t.add_text("kind", [&s](std::size_t r) { return to_string(s[r].path.kind); });
-  t.add_integer("choice", [&s](std::size_t r) { return s[r].path.choice; });
+  add_time_columns(t, s, log.dt);
+  t.add_real("path_centre_m", [&s](std::size_t r) { return s[r].path.centre; });
+  t.add_real("path_left_m", [&s](std::size_t r) { return s[r].path.left; });
+  t.add_real("path_right_m", [&s](std::size_t r) { return s[r].path.right; });
+  t.add_text("segment", [&s](std::size_t r) { return to_string(s[r].path.kind); });
+  t.add_integer("choice", [&s](std::size_t r) { return s[r].path.choice; }, -1);
   using Field = std::array<double, sim::kMaxHandles> TrialSample::*;
   static constexpr std::pair<const char*, Field> kPerHandle[] = {
-      {"position", &TrialSample::position},         {"velocity", &TrialSample::velocity},
-      {"finger_force", &TrialSample::finger_force}, {"sensed_force", &TrialSample::sensed_force},
-      {"motor_torque", &TrialSample::motor_torque}, {"cursor", &TrialSample::cursor}};
+      {"position_m", &TrialSample::position},         {"velocity_m_s", &TrialSample::velocity},
+      {"finger_force_N", &TrialSample::finger_force}, {"sensed_force_N", &TrialSample::sensed_force},
+      {"motor_torque_N_m", &TrialSample::motor_torque}, {"cursor_m", &TrialSample::cursor}};
   for (int h = 0; h < log.topology.layout.handles; ++h) {
     const std::string prefix = "h" + std::to_string(h) + "_";
+    const std::string_view role = controllers::to_string(log.topology.roles[h]);
+    t.add_text(prefix + "role", [role](std::size_t) { return role; });
     for (const auto& [name, field] : kPerHandle)
       t.add_real(prefix + name, [&s, h, field](std::size_t r) { return (s[r].*field)[h]; });
     t.add_text(prefix + "highlight", [&s, h](std::size_t r) { return to_string(s[r].highlight[h]); });

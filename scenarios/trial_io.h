@@ -10,10 +10,11 @@
 namespace dyadsim::scenarios {
 
 // The files' columns (the tables read the log, which must outlive them).
-Table events_table(const TrialLog& log);   // time,kind,choice,handle,detail
-Table samples_table(const TrialLog& log);  // time, the path at the cursor, then per handle h<N>_*
+// Every column, its unit and its codes: docs/data.md.
+Table events_table(const TrialLog& log);   // tick,time_s,kind,choice,handle,decision_type,from,to,cause
+Table samples_table(const TrialLog& log);  // tick,time_s, the path at the cursor, then per handle h<N>_*
 
-void write_events_csv(const TrialLog& log, std::ostream& os);   // time,kind,choice,handle,detail
+void write_events_csv(const TrialLog& log, std::ostream& os);   // one row per event
 void write_samples_csv(const TrialLog& log, std::ostream& os);  // one row per tick
 void write_trial_json(const TrialLog& log, const Scenario& sc, std::ostream& os);
 

@@ -19,7 +19,7 @@ def main(argv):
         return 2
     with open(argv[1], newline="") as fa, open(argv[2], newline="") as fb:
         ra, rb = csv.DictReader(fa), csv.DictReader(fb)
-        shared = [c for c in ra.fieldnames if c in rb.fieldnames and c != "time"]
+        shared = [c for c in ra.fieldnames if c in rb.fieldnames and c not in ("tick", "time_s")]
         cols = argv[3:] or shared
         for c in cols:
             if c not in shared:
@@ -42,7 +42,7 @@ def main(argv):
                     continue
                 d = abs(x - y)
                 if d > worst[c][0]:
-                    worst[c] = (d, a["time"])
+                    worst[c] = (d, a["time_s"])
                 scale[c] = max(scale[c], abs(x))
     print("column,max_abs_difference,at_time_s,max_abs_in_A")
     for c in cols:

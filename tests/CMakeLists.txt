@@ -27,6 +27,7 @@ add_executable(dyadsim_tests
   calibrate_test.cpp
   batch_test.cpp
   regress_test.cpp
+  data_doc_test.cpp
 )
 target_include_directories(dyadsim_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dyadsim_tests PRIVATE DYADSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -248,7 +248,7 @@ TEST(Human, AloneTracksItsBranchAsDrawnInsteadOfTakingTheInitiative) {
   const double still = 0.2 * sc.task.x_max;  // the wander of BODY tracking stays within it
   int forks = 0;
   for (const auto& e : log.events) {
-    EXPECT_EQ(e.detail.find("waiting"), std::string::npos) << e.time << " " << e.detail;
+    EXPECT_EQ(e.detail().find("waiting"), std::string::npos) << e.time << " " << e.detail();
     if (e.kind != "fork") continue;
     ++forks;
     EXPECT_LT(std::abs(sample_at(e.time - 0.1).cursor[0]), still) << "fork at " << e.time;
@@ -311,8 +311,8 @@ TEST(HumanMachine, EveryModeChangeInTrialsIsARowOfTheTableWithItsCause) {
     ASSERT_TRUE(log.ok());
     for (const scenarios::TrialEvent& e : log.events)
       if (e.kind == "mode") {
-        EXPECT_TRUE(rows.count(e.detail)) << e.detail;
-        seen.insert(e.detail.substr(e.detail.find('(')));
+        EXPECT_TRUE(rows.count(e.detail())) << e.detail();
+        seen.insert(e.detail().substr(e.detail().find('(')));
       }
   }
   EXPECT_TRUE(seen.count("(start time)"));

@@ -68,7 +68,7 @@ TEST(Probe, CsvIsByteIdenticalForTheSameSpec) {
   write_probe_csv(run_probe(sim::RigParams{}, ControlParams{}, s), a);
   write_probe_csv(run_probe(sim::RigParams{}, ControlParams{}, s), b);
   EXPECT_EQ(a.str(), b.str());
-  EXPECT_THAT(a.str(), testing::StartsWith("time,h0_position,h0_velocity,h0_force,h0_motor_torque,"));
+  EXPECT_THAT(a.str(), testing::StartsWith("time_s,h0_position_m,h0_velocity_m_s,h0_finger_force_N,h0_motor_torque_N_m,"));
 }
 
 TEST(Probe, BadSpecsAreRejectedByOption) {

@@ -222,9 +222,11 @@ TEST(Render, PanelsAndTheirErrors) {
 }
 
 TEST(Render, OverlayShowsTimeDecisionTypeAndRobotMode) {
-  const std::vector<scenarios::TrialEvent> events = {{1.0, "mode", -1, 2, "track->fork-highlight"},
-                                                     {2.0, "mode", -1, 3, "track->x"},
-                                                     {3.0, "mode", -1, 2, "fork-highlight->track"}};
+  auto mode = [](double t, int h, const char* from, const char* to) {
+    return scenarios::TrialEvent{.time = t, .kind = "mode", .handle = h, .from = from, .to = to};
+  };
+  const std::vector<scenarios::TrialEvent> events = {mode(1.0, 2, "track", "fork-highlight"), mode(2.0, 3, "track", "x"),
+                                                     mode(3.0, 2, "fork-highlight", "track")};
   const ModeTimeline modes(events, 2);
   EXPECT_EQ(modes.at(0.5), "track");
   EXPECT_EQ(modes.at(1.0), "fork-highlight");

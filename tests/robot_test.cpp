@@ -368,14 +368,14 @@ TEST(RobotTrial, RunsHrpAndRobotAloneWithItsModesInTheLog) {
     int waiting = 0, back = 0;
     for (const scenarios::TrialEvent& e : log.events) {
       if (e.kind != "mode" || log.topology.roles[e.handle] != controllers::Role::kRobot) continue;
-      waiting += e.detail == "body->waiting (fork ahead)";
-      back += e.detail.ends_with("->body (choice over)");
+      waiting += e.detail() == "body->waiting (fork ahead)";
+      back += e.detail().ends_with("->body (choice over)");
     }
     EXPECT_EQ(waiting, 3 * log.topology.robots) << to_string(c);
     // The robot draws only from its own stream and sees only its observations: bit for bit.
     const scenarios::TrialLog again = run_trial(sc, spec, robots_and_scripted(), {.keep_samples = true});
     ASSERT_EQ(again.events.size(), log.events.size());
-    for (size_t i = 0; i < log.events.size(); ++i) EXPECT_EQ(again.events[i].detail, log.events[i].detail);
+    for (size_t i = 0; i < log.events.size(); ++i) EXPECT_EQ(again.events[i].detail(), log.events[i].detail());
     EXPECT_EQ(again.samples.back().position, log.samples.back().position);
     EXPECT_EQ(back, 3 * log.topology.robots) << to_string(c);
     // Alone, the robot reaches its highlighted branch on every hold (the paper's green band).

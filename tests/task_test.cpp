@@ -348,10 +348,11 @@ TEST(TaskTest, SameKeyGivesByteIdenticalCsv) {
   const std::string b = csv_of(default_task(11));
   EXPECT_EQ(a, b);
   EXPECT_EQ(a.substr(0, a.find('\n')),
-            "t,centre,left,right,kind,choice,decision_type,highlight_0,highlight_1");
+            "time_s,path_centre_m,path_left_m,path_right_m,segment,choice,decision_type,h0_highlight,h1_highlight");
   EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 12001);  // header + 120 s / 10 ms
   EXPECT_EQ(a.find("-0,"), std::string::npos);
   EXPECT_NE(a.find(",CHOICE,"), std::string::npos);
+  EXPECT_NE(a.find(",BODY,NA,NA,"), std::string::npos);  // no choice, no decision type
 
   EXPECT_NE(a, csv_of(default_task(12)));                           // another seed
   EXPECT_NE(a, csv_of(Task::generate(TaskParams{}, task_key(11, 1))));  // another trial

@@ -50,7 +50,7 @@ TEST(Trial, AgentsAndAnalysisShareTheChoiceGeometryOfTheTask) {
     EXPECT_NEAR(c.fork - c.start, 0.7, 1e-9);
     for (int h = 0; h < log.topology.humans + log.topology.robots; ++h) {
       const auto e = std::find_if(log.events.begin(), log.events.end(), [&](const TrialEvent& ev) {
-        return ev.kind == "mode" && ev.handle == h && ev.time > c.start - 0.5 && ev.detail.find("->waiting") != std::string::npos;
+        return ev.kind == "mode" && ev.handle == h && ev.time > c.start - 0.5 && ev.detail().find("->waiting") != std::string::npos;
       });
       ASSERT_NE(e, log.events.end()) << "handle " << h << ", choice " << c.index;
       EXPECT_GE(e->time, c.start - 1e-9) << "handle " << h << ", choice " << c.index;
@@ -172,24 +172,58 @@ std::vector<std::string> csv_fields(const std::string& line) {
   return out;
 }
 
-TEST(Trial, EventsCsvIsValidCsvWhateverTheDetailHolds) {
+TEST(Trial, EventsCsvIsValidCsvWhateverTheCauseHolds) {
   // Mode changes carry causes with commas ("choice ahead, informed"): quoted, every line
-  // has the header's five fields, and the detail reads back whole.
+  // has the header's nine fields, the cause reads back whole, and a field that does not
+  // apply reads NA.
   const Scenario sc = short_scenario();
   const TrialLog log = run_trial(sc, single_trial(1, Condition::kHfop), make_agents(sc));
   std::istringstream in(events_csv(log));
   std::string line;
   std::getline(in, line);
-  ASSERT_EQ(csv_fields(line).size(), 5u) << line;
-  size_t row = 0, with_comma = 0;
+  EXPECT_EQ(line, "tick,time_s,kind,choice,handle,decision_type,from,to,cause");
+  size_t row = 0, with_comma = 0, modes = 0;
   for (; std::getline(in, line); ++row) {
     const std::vector<std::string> f = csv_fields(line);
-    ASSERT_EQ(f.size(), 5u) << line;
-    EXPECT_EQ(f[4], log.events[row].detail);
-    with_comma += log.events[row].detail.find(',') != std::string::npos;
+    ASSERT_EQ(f.size(), 9u) << line;
+    const TrialEvent& e = log.events[row];
+    EXPECT_EQ(f[0], std::to_string(e.tick));
+    EXPECT_EQ(f[4], e.handle < 0 ? "NA" : std::to_string(e.handle)) << line;
+    if (e.kind == "mode") {
+      ++modes;
+      EXPECT_EQ(f[3], "NA") << line;
+      EXPECT_EQ(f[5], "NA") << line;
+      EXPECT_EQ(f[6], e.from);
+      EXPECT_EQ(f[7], e.to);
+      EXPECT_EQ(f[8], e.cause.empty() ? "NA" : e.cause);
+      with_comma += e.cause.find(',') != std::string::npos;
+    } else {
+      EXPECT_EQ(f[3], std::to_string(e.choice)) << line;
+      EXPECT_EQ(f[5], e.decision_type) << line;
+      EXPECT_EQ(f[6] + f[7] + f[8], "NANANA") << line;
+    }
   }
   EXPECT_EQ(row, log.events.size());
+  EXPECT_GT(modes, 0u);
   EXPECT_GT(with_comma, 0u);
+}
+
+TEST(Trial, EventTimesAreTheirTicksAndJoinTheSamples) {
+  // time_s is the tick's time as a decimal reads it (2.725, not 2.7249999999999996), and
+  // a mode event's tick is the sample row whose state the agent saw.
+  const Scenario sc = short_scenario();
+  const TrialLog log = run_trial(sc, single_trial(1, Condition::kHfop), make_agents(sc), {.keep_samples = true});
+  EXPECT_EQ(tick_time(2725, 0.001), 2.725);
+  EXPECT_EQ(tick_time(3, 0.25), 0.75);
+  EXPECT_EQ(tick_time(7, 0.3), 7 * 0.3);  // no whole number of ticks per second: the product
+  for (const TrialEvent& e : log.events) {
+    EXPECT_NEAR(tick_time(e.tick, log.dt), e.time, 0.5 * log.dt + 1e-12) << e.detail();
+    if (e.kind == "mode" && e.tick > 0) {
+      ASSERT_LE(e.tick, static_cast<std::int64_t>(log.samples.size()));
+      EXPECT_EQ(log.samples[static_cast<size_t>(e.tick - 1)].tick, e.tick);
+    }
+  }
+  for (size_t r = 0; r < log.samples.size(); ++r) ASSERT_EQ(log.samples[r].tick, static_cast<std::int64_t>(r + 1));
 }
 
 TEST(Trial, SamplesAreKeptOnlyWhenAsked) {
@@ -216,7 +250,7 @@ TEST(Trial, AMotorAtItsLimitIsReportedAsUnstable) {
   EXPECT_FALSE(bad.diagnostics.diverged);
   EXPECT_GT(bad.diagnostics.saturated_ticks, 900);
   EXPECT_EQ(bad.events.back().kind, "saturated");
-  EXPECT_THAT(bad.events.back().detail, testing::HasSubstr("rig.saturation_limit"));
+  EXPECT_THAT(bad.events.back().detail(), testing::HasSubstr("rig.saturation_limit"));
 
   const TrialLog good = run_trial(short_scenario(), single_trial(1, Condition::kHfop), scripted_agents(),
                                   {.max_duration = 1.0});

@@ -51,10 +51,10 @@ def plot_trial(result, out):
         return
     s = result.samples
     fig, (ax1, ax2) = plt.subplots(2, 1, sharex=True, figsize=(10, 6))
-    ax1.plot(s["time"], s["path_centre"], "k:", label="path centre")
+    ax1.plot(s["time_s"], s["path_centre_m"], "k:", label="path centre")
     for h, role in enumerate(result.roles):
-        ax1.plot(s["time"], s[f"h{h}_position"], label=f"handle {h} ({role})")
-        ax2.plot(s["time"], s[f"h{h}_finger_force"], label=f"handle {h} ({role})")
+        ax1.plot(s["time_s"], s[f"h{h}_position_m"], label=f"handle {h} ({role})")
+        ax2.plot(s["time_s"], s[f"h{h}_finger_force_N"], label=f"handle {h} ({role})")
     ax1.set_ylabel("position (m)")
     ax2.set_ylabel("finger force (N)")
     ax2.set_xlabel("time (s)")
@@ -93,7 +93,7 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
 
     trial = dyadsim.run_trial(sc, "HRP", seed=1)
-    print(f"HRP trial with the paper's robot: {trial.json['duration_s']} s, {len(trial.samples['time'])} samples, "
+    print(f"HRP trial with the paper's robot: {trial.json['duration_s']} s, {len(trial.samples['tick'])} samples, "
           f"{sum(e['kind'] == 'mode' for e in trial.events)} robot and human mode changes, ok={trial.ok}")
     plot_trial(trial, out)
 

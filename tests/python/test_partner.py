@@ -34,18 +34,18 @@ class Spring:
 
 def tracking_rms(r, h):
     s = r.samples
-    target = np.where(s[f"h{h}_highlight"] == "left", s["path_left"],
-                      np.where(s[f"h{h}_highlight"] == "right", s["path_right"], s["path_centre"]))
-    return float(np.sqrt(np.mean((s[f"h{h}_cursor"] - target) ** 2)))
+    target = np.where(s[f"h{h}_highlight"] == "left", s["path_left_m"],
+                      np.where(s[f"h{h}_highlight"] == "right", s["path_right_m"], s["path_centre_m"]))
+    return float(np.sqrt(np.mean((s[f"h{h}_cursor_m"] - target) ** 2)))
 
 
 def test_a_python_partner_holds_the_robot_handle(dyadsim, short):
     spring = Spring()
     r = dyadsim.run_trial(short, "ROBOT_ALONE", seed=2, partner=spring)
     assert r.ok and r.roles == ["robot"]
-    n = len(r.samples["time"])
+    n = len(r.samples["tick"])
     assert len(spring.forces) == n  # called once a tick, 1 kHz
-    assert np.array_equal(np.array(spring.forces), r.samples["h0_finger_force"])  # its force, as returned
+    assert np.array_equal(np.array(spring.forces), r.samples["h0_finger_force_N"])  # its force, as returned
     ticks = [o[0] for o in spring.observations]
     assert ticks == list(range(n)) and spring.observations[1][1] == pytest.approx(0.001)
     # The spring tracks the path; no force does not.
@@ -53,7 +53,8 @@ def test_a_python_partner_holds_the_robot_handle(dyadsim, short):
     assert tracking_rms(r, 0) < 0.3 * tracking_rms(idle, 0), (tracking_rms(r, 0), tracking_rms(idle, 0))
     # Its mode changes are logged, as the paper's robot's are.
     modes = [e for e in r.events if e["kind"] == "mode"]
-    assert [e["detail"] for e in modes[:2]] == ["track->branch", "branch->track"] and modes[0]["handle"] == 0
+    assert [(e["from"], e["to"], e["cause"]) for e in modes[:2]] == [("track", "branch", None), ("branch", "track", None)]
+    assert modes[0]["handle"] == 0 and modes[0]["choice"] is None
 
 
 def test_every_robot_handle_of_hrp(dyadsim, short):
@@ -65,7 +66,7 @@ def test_every_robot_handle_of_hrp(dyadsim, short):
 
     r = dyadsim.run_trial(short, "HRP", seed=2, partner=partner)
     assert handles == {2, 3} and r.roles == ["human", "human", "robot", "robot"]
-    assert not r.samples["h2_finger_force"].any() and r.samples["h0_finger_force"].any()
+    assert not r.samples["h2_finger_force_N"].any() and r.samples["h0_finger_force_N"].any()
     with pytest.raises(ValueError, match="HFOP has no robot handle"):
         dyadsim.run_trial(short, "HFOP", partner=partner)
 

@@ -18,18 +18,21 @@ def test_trial_is_the_command_lines(dyadsim, tmp_path, condition):
     assert list(r.samples) == list(csv)  # the same columns, in the same order
     for name, column in r.samples.items():
         if column.dtype.kind == "f":
-            assert same_real(column, csv[name]), name
-        else:
-            assert [str(v) for v in column] == csv[name], name
-    assert r.samples["time"].dtype == np.float64 and r.samples["choice"].dtype == np.int64
+            assert same_real(column, csv[name], na="NA"), name
+        else:  # an integer code's -1 (no choice) is the file's NA
+            assert [("NA" if v == -1 and column.dtype.kind == "i" else str(v)) for v in column] == csv[name], name
+    assert r.samples["time_s"].dtype == np.float64 and r.samples["tick"].dtype == np.int64
+    assert r.samples["choice"].dtype == np.int64 and "NA" in csv["choice"] and "-1" not in csv["choice"]
+    assert set(csv["h0_role"]) == {"human"} and set(csv["h2_role"] if condition == "HRP" else ["robot"]) == {"robot"}
     events = read_csv(tmp_path / "t" / "events.csv")
+    assert list(events) == ["tick", "time_s", "kind", "choice", "handle", "decision_type", "from", "to", "cause"]
     assert [list(e) for e in r.events[:1]] == [list(events)]
     for name in events:
         got = [e[name] for e in r.events]
-        if name == "time":
+        if name == "time_s":
             assert same_real(got, events[name])
-        else:
-            assert [str(v) for v in got] == events[name], name
+        else:  # None in Python is NA in the file
+            assert [("NA" if v is None else str(v)) for v in got] == events[name], name
     trial_json = json.loads((tmp_path / "t" / "trial.json").read_text())
     assert r.json == trial_json and r.diagnostics == trial_json["diagnostics"]
     assert r.roles == (["human", "human", "robot", "robot"] if condition == "HRP" else ["human", "human"])
@@ -41,7 +44,7 @@ def test_seed_and_condition(dyadsim):
     a = dyadsim.run_trial(sc, condition="HFOP", seed=5)
     sc.set("seed", 5)
     b = dyadsim.run_trial(sc, "HFOP")
-    assert np.array_equal(a.samples["h0_position"], b.samples["h0_position"])
+    assert np.array_equal(a.samples["h0_position_m"], b.samples["h0_position_m"])
     assert dyadsim.run_trial(sc, "HFOP", samples=False).samples is None
     with pytest.raises(ValueError, match="condition: expected one of .* got 'HFOPP'"):
         dyadsim.run_trial(sc, "HFOPP")
