@@ -1,4 +1,5 @@
 // dyadsim trial: one whole trial of a condition, logged.
+#include <fstream>
 #include <iostream>
 
 #include "apps/atomic_file.h"
@@ -34,15 +35,31 @@ void add_trial_command(CLI::App& app) {
     const scenarios::Scenario s = o->scenario.resolve();
     OutputSet out(o->out, "trial", scenarios::to_yaml(s));
     const auto spec = scenarios::single_trial(s.seed, *controllers::condition_from_string(o->condition));
-    const scenarios::TrialLog log =
-        scenarios::run_trial(
+    // The samples stream to the file as the trial runs (no memory for 120 000 rows); the
+    // file takes its name only once the trial is known to be good.
+    const std::filesystem::path samples = out / "samples.csv", partial = out / "samples.csv.partial";
+    std::ofstream samples_os;
+    scenarios::TrialOptions options{.keep_samples = o->samples};
+    if (o->samples) {
+      samples_os.open(partial, std::ios::binary | std::ios::trunc);
+      if (!samples_os) throw std::runtime_error("cannot open " + partial.string() + " for writing");
+      options.sample_sink = [&samples_os, header = true](const scenarios::TrialLog& chunk) mutable {
+        scenarios::write_samples_csv_rows(chunk, samples_os, header);
+        header = false;
+      };
+    }
+    const scenarios::TrialLog log = scenarios::run_trial(
         s, spec, scenarios::make_agents(s, o->scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel),
-        {.keep_samples = o->samples});
+        options);
+    if (o->samples) {
+      samples_os.close();
+      if (!samples_os) throw std::runtime_error("error while writing " + partial.string());
+      if (!log.ok()) std::filesystem::remove(partial);  // a diverged or unstable trial writes no data
+    }
     write_trial_head_set(log, s, out, "trial");
     write_file_atomic(out / "events.csv", [&](std::ostream& os) { scenarios::write_events_csv(log, os); });
     fault_point("trial", "samples");
-    if (o->samples)
-      write_file_atomic(out / "samples.csv", [&](std::ostream& os) { scenarios::write_samples_csv(log, os); });
+    if (o->samples) std::filesystem::rename(partial, samples);
     out.commit();
     std::cout << "dyadsim trial: " << o->condition << ", " << log.duration << " s simulated, "
               << log.events.size() << " events, written to " << o->out.string() << '\n';

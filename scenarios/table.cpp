@@ -53,14 +53,19 @@ void put_number(std::string& out, T v) {
 }  // namespace
 
 void write_csv(const Table& table, std::ostream& os, std::string_view nan_text) {
+  write_csv_header(table, os);
+  write_csv_rows(table, os, nan_text);
+}
+
+void write_csv_header(const Table& table, std::ostream& os) {
+  for (std::size_t c = 0; c < table.columns.size(); ++c) os << (c ? "," : "") << table.columns[c].name;
+  os << '\n';
+}
+
+void write_csv_rows(const Table& table, std::ostream& os, std::string_view nan_text) {
   constexpr std::size_t kFlush = 64 * 1024;
   std::string out;
   out.reserve(kFlush + 4096);
-  for (std::size_t c = 0; c < table.columns.size(); ++c) {
-    if (c) out += ',';
-    out += table.columns[c].name;
-  }
-  out += '\n';
   for (std::size_t r = 0; r < table.rows; ++r) {
     for (std::size_t c = 0; c < table.columns.size(); ++c) {
       if (c) out += ',';

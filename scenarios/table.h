@@ -49,5 +49,8 @@ struct Table {
 // it holds a comma, a quote or a line break, so any CSV reader (Python's csv, pandas, R)
 // reads the file as it is. Written through a buffer: one stream write per 64 KiB.
 void write_csv(const Table& table, std::ostream& os, std::string_view nan_text = kMissing);
+// The same in parts, for a file written a chunk of rows at a time.
+void write_csv_header(const Table& table, std::ostream& os);
+void write_csv_rows(const Table& table, std::ostream& os, std::string_view nan_text = kMissing);
 
 }  // namespace dyadsim::scenarios

@@ -53,7 +53,10 @@ struct TrialRunner::Snapshot {
 
 TrialRunner::TrialRunner(const Scenario& sc, const TrialSpec& spec, const AgentFactory& make_agent,
                          const TrialOptions& options)
-    : dt_(sc.rig.control_dt), keep_samples_(options.keep_samples) {
+    : dt_(sc.rig.control_dt),
+      keep_samples_(options.keep_samples),
+      sink_(options.sample_sink),
+      sink_rows_(std::max<std::size_t>(1, options.sink_rows)) {
   log_.spec = spec;
   log_.dt = dt_;
   const Task& task = log_.task.emplace(Task::generate(sc.task, spec.key(sim::StreamPurpose::kTask)));
@@ -70,7 +73,7 @@ TrialRunner::TrialRunner(const Scenario& sc, const TrialSpec& spec, const AgentF
   const double duration = options.max_duration >= 0.0 ? std::min(options.max_duration, sc.task.trial_duration)
                                                       : sc.task.trial_duration;
   ticks_ = static_cast<std::int64_t>(std::llround(duration / dt_));
-  if (keep_samples_) log_.samples.reserve(static_cast<size_t>(ticks_));
+  if (keep_samples_) log_.samples.reserve(sink_ ? sink_rows_ : static_cast<size_t>(ticks_));
 }
 
 TrialRunner::~TrialRunner() = default;
@@ -121,12 +124,21 @@ bool TrialRunner::step() {
     }
     s.path = task.at(s.time);
     log_.samples.push_back(s);
+    ++log_.samples_kept;
+    if (sink_ && log_.samples.size() >= sink_rows_) flush_samples();
   }
   diverged_ = !ok;
   return true;
 }
 
+void TrialRunner::flush_samples() {
+  if (log_.samples.empty()) return;
+  sink_(log_);
+  log_.samples.clear();
+}
+
 std::shared_ptr<const TrialRunner::Snapshot> TrialRunner::snapshot() const {
+  if (sink_) throw std::logic_error("trial snapshot: the samples went to a sink and cannot be restored");
   auto s = std::make_shared<Snapshot>();
   s->loop = loop_->state();
   for (std::size_t h = 0; h < agents_.size(); ++h) {
@@ -150,11 +162,13 @@ void TrialRunner::restore(const Snapshot& s) {
   transitions_ = s.transitions;
   agent_events_ = s.agent_events;
   log_.samples.resize(std::min(log_.samples.size(), s.samples));
+  log_.samples_kept = log_.samples.size();
   tick_ = s.tick;
   diverged_ = s.diverged;
 }
 
 TrialLog TrialRunner::finish() {
+  if (sink_) flush_samples();
   log_.duration = loop_->time();
   log_.diagnostics = loop_->diagnostics();
   add_task_events(*log_.task, log_.duration, dt_, log_.events);

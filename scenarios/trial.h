@@ -65,7 +65,8 @@ struct TrialLog {
   double dt = 0.001;      // s, the control tick
   double duration = 0.0;  // s simulated
   std::vector<TrialEvent> events;   // in time order
-  std::vector<TrialSample> samples; // every tick, when asked for
+  std::vector<TrialSample> samples; // every tick, when asked for (with a sink: the chunk)
+  std::size_t samples_kept = 0;     // every sample kept, those a sink took included
   sim::Diagnostics diagnostics;
   bool ok() const { return diagnostics.ok(); }
 };
@@ -73,6 +74,12 @@ struct TrialLog {
 struct TrialOptions {
   bool keep_samples = false;
   double max_duration = -1.0;  // s: stop early (for quick looks and tests); < 0 = the whole trial
+  // With keep_samples: the samples go to the sink in chunks of sink_rows (the log then
+  // holds the chunk, which is cleared after the call) instead of piling up in the log, so
+  // a trial written to a file needs no memory for its samples. The last chunk comes from
+  // finish(). A runner with a sink cannot snapshot.
+  std::function<void(const TrialLog&)> sample_sink;
+  std::size_t sink_rows = 4096;
 };
 
 // A whole trial: TrialRunner from the first tick to the last (or the divergence).
@@ -116,6 +123,9 @@ class TrialRunner {
   double dt_ = 0.001;
   std::int64_t ticks_ = 0, tick_ = 0;
   bool keep_samples_ = false, diverged_ = false;
+  std::function<void(const TrialLog&)> sink_;
+  std::size_t sink_rows_ = 0;
+  void flush_samples();
 };
 
 }  // namespace dyadsim::scenarios

@@ -63,6 +63,12 @@ void write_events_csv(const TrialLog& log, std::ostream& os) { write_csv(events_
 
 void write_samples_csv(const TrialLog& log, std::ostream& os) { write_csv(samples_table(log), os); }
 
+void write_samples_csv_rows(const TrialLog& log, std::ostream& os, bool header) {
+  const Table t = samples_table(log);
+  if (header) write_csv_header(t, os);
+  write_csv_rows(t, os);
+}
+
 void write_trial_json(const TrialLog& log, const Scenario& sc, std::ostream& os) {
   nlohmann::ordered_json j;
   j["trial"] = log.spec.name();
@@ -78,7 +84,7 @@ void write_trial_json(const TrialLog& log, const Scenario& sc, std::ostream& os)
   j["handles"] = log.topology.layout.handles;
   j["objects"] = log.topology.layout.objects;
   j["events"] = log.events.size();
-  j["samples"] = log.samples.size();
+  j["samples"] = log.samples_kept;
   j["diagnostics"] = {{"ok", log.ok()},
                       {"diverged", log.diagnostics.diverged},
                       {"divergence_time_s", log.diagnostics.diverged ? nlohmann::ordered_json(log.diagnostics.time) : nullptr},

@@ -226,6 +226,33 @@ TEST(Trial, EventTimesAreTheirTicksAndJoinTheSamples) {
   for (size_t r = 0; r < log.samples.size(); ++r) ASSERT_EQ(log.samples[r].tick, static_cast<std::int64_t>(r + 1));
 }
 
+TEST(Trial, ASampleSinkWritesTheSameFileInChunks) {
+  // dyadsim trial --samples streams the samples: the file is byte for byte the one the
+  // whole log writes, whatever the chunk size, and no chunk outlives its call.
+  const Scenario sc = short_scenario();
+  const TrialSpec spec = single_trial(4, Condition::kHrp);
+  const TrialLog whole = run_trial(sc, spec, make_agents(sc), {.keep_samples = true});
+  for (std::size_t rows : {1000u, 4096u, 30000u}) {
+    std::ostringstream os;
+    std::size_t calls = 0, largest = 0;
+    TrialOptions options{.keep_samples = true, .sink_rows = rows};
+    options.sample_sink = [&](const TrialLog& chunk) {
+      write_samples_csv_rows(chunk, os, calls++ == 0);
+      largest = std::max(largest, chunk.samples.size());
+    };
+    TrialRunner runner(sc, spec, make_agents(sc), options);
+    while (runner.step()) {
+    }
+    EXPECT_THROW(runner.snapshot(), std::logic_error);
+    const TrialLog streamed = runner.finish();
+    EXPECT_EQ(os.str(), samples_csv(whole)) << rows;
+    EXPECT_LE(largest, rows);
+    EXPECT_TRUE(streamed.samples.empty());
+    EXPECT_EQ(streamed.samples_kept, whole.samples.size());
+    EXPECT_EQ(events_csv(streamed), events_csv(whole));
+  }
+}
+
 TEST(Trial, SamplesAreKeptOnlyWhenAsked) {
   const TrialLog log = run_trial(short_scenario(), single_trial(1, Condition::kHfop), scripted_agents());
   EXPECT_TRUE(log.samples.empty());
