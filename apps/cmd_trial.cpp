@@ -2,15 +2,55 @@
 #include <fstream>
 #include <iostream>
 
+#include <nlohmann/json.hpp>
+
 #include "apps/atomic_file.h"
+#include "apps/batch_dir.h"
 #include "apps/commands.h"
 #include "apps/output_set.h"
 #include "apps/scenario_options.h"
 #include "scenarios/agent_factory.h"
+#include "scenarios/protocol.h"
 #include "scenarios/trial.h"
 #include "scenarios/trial_io.h"
 
 namespace dyadsim::apps {
+
+namespace {
+
+// The scenario and spec of trial `id` of replication r of a reproduce or batch folder,
+// as that run simulated it: reproduce's scenario.resolved.yaml holds the fitted robot; a
+// batch's holds the scenario before the fit, which rep_NNNN/summary.json's robot_fit gives.
+std::pair<scenarios::Scenario, scenarios::TrialSpec> trial_of_run(const std::filesystem::path& run,
+                                                                  const std::string& id, int r) {
+  namespace fs = std::filesystem;
+  const fs::path yaml = run / "scenario.resolved.yaml";
+  if (!fs::exists(yaml)) throw std::invalid_argument("--run " + run.string() + ": no scenario.resolved.yaml");
+  scenarios::Scenario sc = scenarios::load_scenario_file(yaml);
+  if (fs::exists(run / "batch.json")) {
+    const fs::path summary = replication_dir(run, r) / "summary.json";
+    std::ifstream in(summary);
+    if (!in) throw std::invalid_argument("--replication " + std::to_string(r) + ": no " + summary.string());
+    const nlohmann::json fit = nlohmann::json::parse(in, nullptr, false).value("robot_fit", nlohmann::json());
+    if (fit.is_object()) {  // the values complete() sets, as summary.json has them (round-trip precision)
+      sc.robot.movement_time_s = fit.at("movement_time_s").get<double>();
+      sc.robot.choice_stiffness_N_m = fit.at("choice_stiffness_N_m").get<double>();
+      sc.robot.body_stiffness_N_m = fit.at("body_stiffness_N_m").get<double>();
+      sc.robot.start_time_mean_s = fit.at("start_time_mean_s").get<double>();
+      sc.robot.start_time_sd_s = fit.at("start_time_sd_s").get<double>();
+      sc.validate();
+    }
+  } else if (r != 0) {
+    throw std::invalid_argument("--replication " + std::to_string(r) + ": " + run.string() +
+                                " is not a batch folder (a reproduce folder holds replication 0)");
+  }
+  for (const scenarios::TrialSpec& t : scenarios::expand_protocol(sc.protocol, sc.seed, r))
+    if (t.name() == id) return {sc, t};
+  throw std::invalid_argument("--trial " + id + ": no such trial in " + run.string() +
+                              "'s protocol (choices.csv's trial column names them, e.g. d00-t1-HFOP)");
+}
+
+}  // namespace
 
 void add_trial_command(CLI::App& app) {
   struct Options {
@@ -18,6 +58,9 @@ void add_trial_command(CLI::App& app) {
     std::string condition = "HFOP";
     bool samples = false;
     bool scripted = false;
+    std::optional<std::filesystem::path> run;
+    std::string trial;
+    int replication = 0;
     std::filesystem::path out = "out/trial";
   };
   auto o = std::make_shared<Options>();
@@ -30,11 +73,22 @@ void add_trial_command(CLI::App& app) {
   o->scenario.add_to(*cmd);
   cmd->add_flag("--samples", o->samples, "Also write every 1 kHz sample");
   cmd->add_flag("--scripted", o->scripted, "Scripted agents on every handle instead of the human and robot models");
+  CLI::Option* run = cmd->add_option("--run", o->run,
+                                      "A reproduce or batch folder: regenerate one of its trials as it ran (with --trial)");
+  CLI::Option* trial = cmd->add_option("--trial", o->trial, "With --run: the trial's id, as choices.csv names it");
+  CLI::Option* rep = cmd->add_option("--replication", o->replication, "With --run on a batch: the replication")
+                         ->check(CLI::Range(0, 1 << 30))
+                         ->capture_default_str();
+  run->needs(trial);
+  trial->needs(run);
+  rep->needs(run);
+  for (const char* own : {"--scenario", "--seed", "--set", "--condition"}) run->excludes(cmd->get_option(own));
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->callback([o] {
-    const scenarios::Scenario s = o->scenario.resolve();
-    OutputSet out(o->out, "trial", scenarios::to_yaml(s));
-    const auto spec = scenarios::single_trial(s.seed, *controllers::condition_from_string(o->condition));
+    auto [s, spec] = o->run ? trial_of_run(*o->run, o->trial, o->replication)
+                            : std::pair{o->scenario.resolve(), scenarios::TrialSpec{}};
+    if (!o->run) spec = scenarios::single_trial(s.seed, *controllers::condition_from_string(o->condition));
+    OutputSet out(o->out, "trial", scenarios::to_yaml(s) + (o->run ? "\n--trial " + spec.name() : ""));
     // The samples stream to the file as the trial runs (no memory for 120 000 rows); the
     // file takes its name only once the trial is known to be good.
     const std::filesystem::path samples = out / "samples.csv", partial = out / "samples.csv.partial";
@@ -61,7 +115,7 @@ void add_trial_command(CLI::App& app) {
     fault_point("trial", "samples");
     if (o->samples) std::filesystem::rename(partial, samples);
     out.commit();
-    std::cout << "dyadsim trial: " << o->condition << ", " << log.duration << " s simulated, "
+    std::cout << "dyadsim trial: " << spec.name() << ", " << log.duration << " s simulated, "
               << log.events.size() << " events, written to " << o->out.string() << '\n';
   });
 }

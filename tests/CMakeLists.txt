@@ -50,6 +50,11 @@ endforeach()
 add_test(NAME cli.errors
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TARGET_FILE:dyadsim>
                  ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli-errors)
+# Any analysed trial regenerated from its reproduce or batch folder (tests/cli/regenerate.py).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME cli.regenerate
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/regenerate.py $<TARGET_FILE:dyadsim>
+                 ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli-regenerate)
 # Faults: kills at every write phase, a full disk, corrupted resume and merge, two batches
 # at once (tests/cli/faults.sh; exit 77: skipped, e.g. no permission to mount a tmpfs).
 foreach(mode IN ITEMS trial reproduce render batch resume merge lock disk)
