@@ -8,6 +8,7 @@
 #include "apps/batch_dir.h"
 #include "apps/commands.h"
 #include "apps/output_set.h"
+#include "apps/samples_h5.h"
 #include "apps/scenario_options.h"
 #include "scenarios/agent_factory.h"
 #include "scenarios/protocol.h"
@@ -58,6 +59,7 @@ void add_trial_command(CLI::App& app) {
     std::string condition = "HFOP";
     bool samples = false;
     bool scripted = false;
+    std::string samples_format = "csv";
     std::optional<std::filesystem::path> run;
     std::string trial;
     int replication = 0;
@@ -72,6 +74,10 @@ void add_trial_command(CLI::App& app) {
       ->capture_default_str();
   o->scenario.add_to(*cmd);
   cmd->add_flag("--samples", o->samples, "Also write every 1 kHz sample");
+  cmd->add_option("--samples-format", o->samples_format,
+                  "csv: samples.csv; h5: samples.h5, a gzip dataset per column with its unit (docs/data.md)")
+      ->check(CLI::IsMember({"csv", "h5"}))
+      ->capture_default_str();
   cmd->add_flag("--scripted", o->scripted, "Scripted agents on every handle instead of the human and robot models");
   CLI::Option* run = cmd->add_option("--run", o->run,
                                       "A reproduce or batch folder: regenerate one of its trials as it ran (with --trial)");
@@ -89,12 +95,14 @@ void add_trial_command(CLI::App& app) {
                             : std::pair{o->scenario.resolve(), scenarios::TrialSpec{}};
     if (!o->run) spec = scenarios::single_trial(s.seed, *controllers::condition_from_string(o->condition));
     OutputSet out(o->out, "trial", scenarios::to_yaml(s) + (o->run ? "\n--trial " + spec.name() : ""));
-    // The samples stream to the file as the trial runs (no memory for 120 000 rows); the
-    // file takes its name only once the trial is known to be good.
-    const std::filesystem::path samples = out / "samples.csv", partial = out / "samples.csv.partial";
+    // CSV samples stream to the file as the trial runs (no memory for 120 000 rows); the
+    // file takes its name only once the trial is known to be good. HDF5 writes whole columns.
+    const bool h5 = o->samples_format == "h5";
+    const std::filesystem::path samples = out / (h5 ? "samples.h5" : "samples.csv"),
+                                partial = samples.string() + ".partial";
     std::ofstream samples_os;
     scenarios::TrialOptions options{.keep_samples = o->samples};
-    if (o->samples) {
+    if (o->samples && !h5) {
       samples_os.open(partial, std::ios::binary | std::ios::trunc);
       if (!samples_os) throw std::runtime_error("cannot open " + partial.string() + " for writing");
       options.sample_sink = [&samples_os, header = true](const scenarios::TrialLog& chunk) mutable {
@@ -105,11 +113,12 @@ void add_trial_command(CLI::App& app) {
     const scenarios::TrialLog log = scenarios::run_trial(
         s, spec, scenarios::make_agents(s, o->scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel),
         options);
-    if (o->samples) {
+    if (o->samples && !h5) {
       samples_os.close();
       if (!samples_os) throw std::runtime_error("error while writing " + partial.string());
       if (!log.ok()) std::filesystem::remove(partial);  // a diverged or unstable trial writes no data
     }
+    if (o->samples && h5 && log.ok()) write_samples_h5(scenarios::samples_table(log), partial);
     write_trial_head_set(log, s, out, "trial");
     write_file_atomic(out / "events.csv", [&](std::ostream& os) { scenarios::write_events_csv(log, os); });
     fault_point("trial", "samples");

@@ -51,10 +51,17 @@ add_test(NAME cli.errors
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TARGET_FILE:dyadsim>
                  ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli-errors)
 # Any analysed trial regenerated from its reproduce or batch folder (tests/cli/regenerate.py).
-find_package(Python3 COMPONENTS Interpreter REQUIRED)
+if(NOT Python_EXECUTABLE)  # Debian's python3 (CMakeLists.txt), where the h5py of scripts/install-deps is
+  find_program(Python_EXECUTABLE python3 REQUIRED)
+endif()
 add_test(NAME cli.regenerate
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/regenerate.py $<TARGET_FILE:dyadsim>
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/regenerate.py $<TARGET_FILE:dyadsim>
                  ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli-regenerate)
+# samples.h5 against samples.csv, column by column (tests/cli/samples_h5.py, h5py).
+add_test(NAME cli.samples_h5
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/samples_h5.py $<TARGET_FILE:dyadsim>
+                 ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli-samples-h5)
+set_tests_properties(cli.samples_h5 PROPERTIES SKIP_RETURN_CODE 77)  # no h5py
 # Faults: kills at every write phase, a full disk, corrupted resume and merge, two batches
 # at once (tests/cli/faults.sh; exit 77: skipped, e.g. no permission to mount a tmpfs).
 foreach(mode IN ITEMS trial reproduce render batch resume merge lock disk)
