@@ -18,8 +18,33 @@ add_executable(dyadsim
   mpi_world.cpp
   scenario_options.cpp
   samples_h5.cpp
+  provenance.cpp
 )
-target_include_directories(dyadsim PRIVATE ${PROJECT_SOURCE_DIR})
+# The commit dyadsim --version names: asked of git at configure time, "unknown" without
+# git or a checkout (a tarball). A new commit reconfigures (the ref git moves is a dependency).
+set(DYADSIM_GIT_COMMIT unknown)
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE failed ERROR_QUIET)
+  if(NOT failed AND commit)
+    set(DYADSIM_GIT_COMMIT ${commit})
+    execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --absolute-git-dir WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                    OUTPUT_VARIABLE git_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --git-path logs/HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                    OUTPUT_VARIABLE head_log OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    foreach(f IN ITEMS ${git_dir}/HEAD ${head_log})
+      if(NOT IS_ABSOLUTE ${f})
+        set(f ${PROJECT_SOURCE_DIR}/${f})
+      endif()
+      if(EXISTS ${f})
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})
+      endif()
+    endforeach()
+  endif()
+endif()
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/version.h @ONLY)
+target_include_directories(dyadsim PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 find_package(ZLIB REQUIRED)  # CRC-32 of the output manifests (apps/output_set.h)
 find_package(PkgConfig REQUIRED)  # HDF5 by pkg-config: the project enables no C compiler for FindHDF5
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # trial --samples-format h5 (apps/samples_h5.h)

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "apps/commands.h"
+#include "apps/provenance.h"
 #include "scenarios/scenario.h"
 
 namespace {
@@ -50,7 +51,8 @@ std::string clip_words(const std::string& message) {
 int main(int argc, char** argv) {
   CLI::App app{"dyadsim: haptic co-manipulation testbed (Roche & Saint-Bauzel)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "dyadsim 0.1.0");
+  dyadsim::apps::set_command_line(argc, argv);
+  app.set_version_flag("--version", dyadsim::apps::version_line());
   dyadsim::apps::add_probe_command(app);
   dyadsim::apps::add_task_command(app);
   dyadsim::apps::add_trial_command(app);

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "apps/atomic_file.h"
+#include "apps/provenance.h"
 #include "scenarios/trial_io.h"
 
 namespace dyadsim::apps {
@@ -70,7 +71,11 @@ void write_trial_head(const scenarios::TrialLog& log, const scenarios::Scenario&
                       std::string_view command) {
   std::filesystem::create_directories(dir);
   write_resolved_scenario(s, dir);
-  write_file_atomic(dir / "trial.json", [&](std::ostream& os) { scenarios::write_trial_json(log, s, os); });
+  std::ostringstream trial;
+  scenarios::write_trial_json(log, s, trial);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(trial.str());
+  j.update(provenance());  // what produced it; the Python module's trial json has no command line
+  write_file_atomic(dir / "trial.json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
   if (!log.ok()) {
     if (log.diagnostics.diverged)
       std::cerr << "dyadsim " << command << ": the simulation diverged at t = " << log.diagnostics.time
