@@ -1,5 +1,6 @@
 // dyadsim robot: the robot partner's state machine and parameters.
-//   dyadsim robot          the resolved default parameters, one row per robot.* key
+//   dyadsim robot          the resolved parameters, one row per robot.* key (--scenario F,
+//                          --seed, --set: as every scenario-driven command)
 //   dyadsim robot --dot    the state machine as Graphviz, from the table the robot runs
 //                          (e.g. dyadsim robot --dot | dot -Tsvg > robot.svg)
 #include <charconv>
@@ -9,6 +10,7 @@
 
 #include "agents/robot.h"
 #include "apps/commands.h"
+#include "apps/scenario_options.h"
 
 namespace dyadsim::apps {
 
@@ -35,19 +37,23 @@ void print_params(const agents::RobotParams& p, std::ostream& os) {
 }  // namespace
 
 void add_robot_command(CLI::App& app) {
-  auto dot = std::make_shared<bool>(false);
+  struct Options {
+    ScenarioOptions scenario;
+    bool dot = false;
+  };
+  auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "robot", "The robot partner (the paper's statistical state machine): print its default\n"
-               "parameters as a table, or with --dot its state machine as Graphviz.");
-  cmd->add_flag("--dot", *dot, "Print the state machine (Graphviz) generated from its transition table");
-  cmd->callback([dot] {
-    if (*dot) {
+      "robot", "The robot partner (the paper's statistical state machine): print its parameters\n"
+               "as the scenario resolves them, or with --dot its state machine as Graphviz.\n"
+               "Example: dyadsim robot --scenario scenarios/paper.yaml --set robot.force_threshold_N=0.5");
+  o->scenario.add_to(*cmd);
+  cmd->add_flag("--dot", o->dot, "Print the state machine (Graphviz) generated from its transition table");
+  cmd->callback([o] {
+    if (o->dot) {
       std::cout << agents::robot_dot();
       return;
     }
-    const agents::RobotParams p;
-    p.validate();
-    print_params(p, std::cout);
+    print_params(o->scenario.resolve().robot, std::cout);
   });
 }
 

@@ -52,6 +52,10 @@ expect 2 "--dt" "'0'" -- task $S --dt 0 $out
 expect 2 "--dt" "1e-9" -- task $S --dt 1e-9 $out
 expect 2 "--dt 0.0001" "rows" -- task $S --dt 1e-4 --set task.trial_duration=3600 $out
 expect 2 "--scenario" "expected a file name" -- trial --scenario "" $out
+# robot takes the scenario options: a bad key is refused, a good one printed resolved.
+expect 2 "robot.nope" -- robot $S --set robot.nope=1
+expect 0 -- robot $S --set robot.force_threshold_N=0.45
+grep -q "^robot.force_threshold_N  *0.45 " "$work/stdout" || { echo "FAIL robot --set not printed"; failures=$((failures + 1)); }
 expect 2 "--evaluations" -- calibrate $S --evaluations 0 $out
 expect 2 "--evaluations" -- calibrate $S --evaluations -5 $out
 expect 2 "--replications" -- calibrate $S --replications 0 $out
