@@ -14,15 +14,27 @@ AgentFactory scripted_agents() {
   };
 }
 
+std::string TrialEvent::detail() const {
+  if (!decision_type.empty()) return decision_type;
+  if (from.empty() && to.empty()) return cause;
+  std::string d = from + "->" + to;
+  if (!cause.empty()) d.append(" (").append(cause).append(")");
+  return d;
+}
+
 namespace {
 
 // The task's structure as events, up to time `until`.
-void add_task_events(const Task& task, double until, std::vector<TrialEvent>& out) {
+void add_task_events(const Task& task, double until, double dt, std::vector<TrialEvent>& out) {
+  auto add = [&](double t, const char* kind, const Choice& c) {
+    if (t <= until)
+      out.push_back({.time = t, .tick = std::llround(t / dt), .kind = kind, .choice = c.index,
+                     .decision_type = std::string(to_string(c.type))});
+  };
   for (const Choice& c : task.choices()) {
-    const std::string type(to_string(c.type));
-    if (c.start <= until) out.push_back({c.start, "choice_start", c.index, -1, type});
-    if (c.fork <= until) out.push_back({c.fork, "fork", c.index, -1, type});
-    if (c.end <= until) out.push_back({c.end, "choice_end", c.index, -1, type});
+    add(c.start, "choice_start", c);
+    add(c.fork, "fork", c);
+    add(c.end, "choice_end", c);
   }
 }
 
@@ -41,8 +53,12 @@ struct TrialRunner::Snapshot {
 
 TrialRunner::TrialRunner(const Scenario& sc, const TrialSpec& spec, const AgentFactory& make_agent,
                          const TrialOptions& options)
-    : dt_(sc.rig.control_dt), keep_samples_(options.keep_samples) {
+    : dt_(sc.rig.control_dt),
+      keep_samples_(options.keep_samples),
+      sink_(options.sample_sink),
+      sink_rows_(std::max<std::size_t>(1, options.sink_rows)) {
   log_.spec = spec;
+  log_.dt = dt_;
   const Task& task = log_.task.emplace(Task::generate(sc.task, spec.key(sim::StreamPurpose::kTask)));
   loop_ = std::make_unique<controllers::ClosedLoop>(sc.rig, sc.control, spec.condition,
                                                     spec.key(sim::StreamPurpose::kForceSensorNoise));
@@ -57,7 +73,7 @@ TrialRunner::TrialRunner(const Scenario& sc, const TrialSpec& spec, const AgentF
   const double duration = options.max_duration >= 0.0 ? std::min(options.max_duration, sc.task.trial_duration)
                                                       : sc.task.trial_duration;
   ticks_ = static_cast<std::int64_t>(std::llround(duration / dt_));
-  if (keep_samples_) log_.samples.reserve(static_cast<size_t>(ticks_));
+  if (keep_samples_) log_.samples.reserve(sink_ ? sink_rows_ : static_cast<size_t>(ticks_));
 }
 
 TrialRunner::~TrialRunner() = default;
@@ -84,10 +100,8 @@ bool TrialRunner::step() {
     const std::string_view mode = agents_[h]->mode();
     if (mode != modes_[h] || agents_[h]->transitions() != transitions_[h]) {
       transitions_[h] = agents_[h]->transitions();
-      std::string detail = modes_[h] + "->" + std::string(mode);
-      if (const std::string_view cause = agents_[h]->transition_cause(); !cause.empty())
-        detail.append(" (").append(cause).append(")");
-      agent_events_.push_back({t, "mode", -1, h, std::move(detail)});
+      agent_events_.push_back({.time = t, .tick = tick_, .kind = "mode", .handle = h, .from = modes_[h],
+                               .to = std::string(mode), .cause = std::string(agents_[h]->transition_cause())});
       modes_[h] = mode;
     }
   }
@@ -95,6 +109,7 @@ bool TrialRunner::step() {
   ++tick_;
   if (keep_samples_ && ok) {
     TrialSample s;
+    s.tick = tick_;
     s.time = loop_->time();
     for (int h = 0; h < handles; ++h) {
       const sim::HandleTruth hand = loop_->rig().handle(h);
@@ -109,12 +124,21 @@ bool TrialRunner::step() {
     }
     s.path = task.at(s.time);
     log_.samples.push_back(s);
+    ++log_.samples_kept;
+    if (sink_ && log_.samples.size() >= sink_rows_) flush_samples();
   }
   diverged_ = !ok;
   return true;
 }
 
+void TrialRunner::flush_samples() {
+  if (log_.samples.empty()) return;
+  sink_(log_);
+  log_.samples.clear();
+}
+
 std::shared_ptr<const TrialRunner::Snapshot> TrialRunner::snapshot() const {
+  if (sink_) throw std::logic_error("trial snapshot: the samples went to a sink and cannot be restored");
   auto s = std::make_shared<Snapshot>();
   s->loop = loop_->state();
   for (std::size_t h = 0; h < agents_.size(); ++h) {
@@ -138,18 +162,21 @@ void TrialRunner::restore(const Snapshot& s) {
   transitions_ = s.transitions;
   agent_events_ = s.agent_events;
   log_.samples.resize(std::min(log_.samples.size(), s.samples));
+  log_.samples_kept = log_.samples.size();
   tick_ = s.tick;
   diverged_ = s.diverged;
 }
 
 TrialLog TrialRunner::finish() {
+  if (sink_) flush_samples();
   log_.duration = loop_->time();
   log_.diagnostics = loop_->diagnostics();
-  add_task_events(*log_.task, log_.duration, log_.events);
+  add_task_events(*log_.task, log_.duration, dt_, log_.events);
   log_.events.insert(log_.events.end(), agent_events_.begin(), agent_events_.end());
   if (!log_.ok())
-    log_.events.push_back({log_.diagnostics.time, log_.diagnostics.diverged ? "diverged" : "saturated", -1, -1,
-                           log_.diagnostics.what});
+    log_.events.push_back({.time = log_.diagnostics.time, .tick = std::llround(log_.diagnostics.time / dt_),
+                           .kind = log_.diagnostics.diverged ? "diverged" : "saturated",
+                           .cause = log_.diagnostics.what});
   std::stable_sort(log_.events.begin(), log_.events.end(),
                    [](const TrialEvent& a, const TrialEvent& b) { return a.time < b.time; });
   return std::move(log_);

@@ -6,6 +6,7 @@
 // and a divergence if one happens. A diverged trial is reported, never scored.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -31,6 +32,7 @@ using AgentFactory = std::function<std::unique_ptr<agents::Agent>(
 AgentFactory scripted_agents();
 
 struct TrialSample {
+  std::int64_t tick = 0;  // ticks done: this row is the state after tick `tick`
   double time = 0.0;  // s, end of the tick
   std::array<double, sim::kMaxHandles> position{};      // m, handle tip (truth)
   std::array<double, sim::kMaxHandles> velocity{};      // m/s
@@ -44,20 +46,28 @@ struct TrialSample {
 };
 
 struct TrialEvent {
-  double time = 0.0;    // s
-  std::string kind;     // choice_start, fork, choice_end, mode, diverged, saturated
-  int choice = -1;      // choice index, or -1
-  int handle = -1;      // agent's handle, or -1
-  std::string detail;   // e.g. "SAME", "track->fork-highlight", a divergence message
+  double time = 0.0;          // s
+  std::int64_t tick = 0;      // the tick nearest `time`: joins samples.csv's `tick`
+  std::string kind;           // choice_start, fork, choice_end, mode, diverged, saturated
+  int choice = -1;            // choice index, or -1
+  int handle = -1;            // agent's handle, or -1
+  std::string decision_type;  // choice events: SAME, ONE, OPPO; else empty
+  std::string from, to;       // mode events: the agent's mode before and after; else empty
+  std::string cause;          // mode: why it changed (may be empty); diverged, saturated: the message
+  // One line for people and tests: "SAME", "track->fork-highlight (cause)", the message.
+  std::string detail() const;
 };
+
 
 struct TrialLog {
   TrialSpec spec;
   std::optional<Task> task;  // the trial's task (always set by run_trial)
   controllers::Topology topology;
+  double dt = 0.001;      // s, the control tick
   double duration = 0.0;  // s simulated
   std::vector<TrialEvent> events;   // in time order
-  std::vector<TrialSample> samples; // every tick, when asked for
+  std::vector<TrialSample> samples; // every tick, when asked for (with a sink: the chunk)
+  std::size_t samples_kept = 0;     // every sample kept, those a sink took included
   sim::Diagnostics diagnostics;
   bool ok() const { return diagnostics.ok(); }
 };
@@ -65,6 +75,12 @@ struct TrialLog {
 struct TrialOptions {
   bool keep_samples = false;
   double max_duration = -1.0;  // s: stop early (for quick looks and tests); < 0 = the whole trial
+  // With keep_samples: the samples go to the sink in chunks of sink_rows (the log then
+  // holds the chunk, which is cleared after the call) instead of piling up in the log, so
+  // a trial written to a file needs no memory for its samples. The last chunk comes from
+  // finish(). A runner with a sink cannot snapshot.
+  std::function<void(const TrialLog&)> sample_sink;
+  std::size_t sink_rows = 4096;
 };
 
 // A whole trial: TrialRunner from the first tick to the last (or the divergence).
@@ -108,6 +124,9 @@ class TrialRunner {
   double dt_ = 0.001;
   std::int64_t ticks_ = 0, tick_ = 0;
   bool keep_samples_ = false, diverged_ = false;
+  std::function<void(const TrialLog&)> sink_;
+  std::size_t sink_rows_ = 0;
+  void flush_samples();
 };
 
 }  // namespace dyadsim::scenarios
