@@ -21,27 +21,27 @@ res = {}
 for cond in ['ALONE', 'HFOP', 'HRP', 'ROBOT_ALONE']:
     for seed in seeds:
         r = dyadsim.run_trial(sc, cond, seed=seed)
-        s = r.samples; n = len(s['time'])
+        s = r.samples; n = len(s['time_s'])
         H = len(r.roles)
         groups = []
         for h in range(H):
-            c = s['h%d_cursor' % h]
+            c = s['h%d_cursor_m' % h]
             for g in groups:
-                if np.array_equal(s['h%d_cursor' % g[0]], c): g.append(h); break
+                if np.array_equal(s['h%d_cursor_m' % g[0]], c): g.append(h); break
             else: groups.append([h])
         for e in r.events:
             if e['kind'] != 'choice_start': continue
-            k0 = int(np.floor(e['time'] / dt + 1e-9))
+            k0 = int(np.floor(e['time_s'] / dt + 1e-9))
             if k0 + W > n: continue
             for g in groups:
                 if r.roles[g[0]] != 'human' and cond != 'ROBOT_ALONE': continue
-                cur = s['h%d_cursor' % g[0]][k0:k0 + W]
-                forked = ~np.isclose(s['path_left'][k0:k0+W], s['path_right'][k0:k0+W])
+                cur = s['h%d_cursor_m' % g[0]][k0:k0 + W]
+                forked = ~np.isclose(s['path_left_m'][k0:k0+W], s['path_right_m'][k0:k0+W])
                 chosen = np.sign(cur[-1])
-                tgt = np.where(forked, np.where(chosen < 0, s['path_left'][k0:k0+W], s['path_right'][k0:k0+W]), s['path_centre'][k0:k0+W])
+                tgt = np.where(forked, np.where(chosen < 0, s['path_left_m'][k0:k0+W], s['path_right_m'][k0:k0+W]), s['path_centre_m'][k0:k0+W])
                 err = cur - tgt
-                key = (cond, e['detail'])
-                if cond == 'HRP' and e['detail'] == 'ONE':
+                key = (cond, e['decision_type'])
+                if cond == 'HRP' and e['decision_type'] == 'ONE':
                     hi = s['h%d_highlight' % g[0]][k0 + 1500]
                     key = (cond, 'ONE-h' if hi != 'none' else 'ONE-r')
                 res.setdefault(key, []).append(err)
