@@ -12,7 +12,7 @@ inline constexpr double kEffectiveMassRelTol = 0.003;
 // HFOP handles under 1 N opposing forces stay within this of each other.
 inline constexpr double kHfopMismatch = 1e-3;  // m
 // Energy drift of a frictionless, undamped rig turning coherently over 10 s, relative.
-// dWorldStep's hinge constraints are velocity-level: drift comes from rounding only.
+// dWorldStep's rows (the cable's angular motor) are velocity-level: drift comes from rounding only.
 inline constexpr double kEnergyRelDrift = 1e-6;
 // Cable stretch vs the static prediction F / k, relative (the rig is at rest: exact up to
 // the settling of the Coulomb friction and rounding).
