@@ -1,5 +1,5 @@
 // The robot partner: the paper's statistical state machine (Roche & Saint-Bauzel,
-// "Statistical state machine model"; DESIGN.md "The robot partner"; docs/robot.md).
+// "Statistical state machine model"; docs/robot.md).
 //
 // It perceives exactly what the paper allows, and by construction nothing else: the Robot
 // is built from its parameters and its own random stream, and each tick it sees one
