@@ -56,7 +56,7 @@ struct TestResult {
   double mean_a = kNaN, mean_b = kNaN;
   int n_a = 0, n_b = 0;
   double t = kNaN, df = kNaN, p = kNaN, p_welch = kNaN;
-  std::string marks;  // "", "*", "**" (the t-tests of Tables II and III and the robot alone)
+  std::string marks{};  // "", "*", "**" (the t-tests of Tables II and III and the robot alone)
 };
 struct Dominance {
   double human_lead_fraction = kNaN, robot_lead_fraction = kNaN;

@@ -35,7 +35,7 @@ struct CalibrationTarget {
   double scale = 1.0;   // > 0: a deviation of one scale costs 1
   double weight = 1.0;  // >= 0
   Bound bound = Bound::kValue;
-  std::string test;
+  std::string test{};
   std::string stat = "t";  // mean_a, mean_b, n_a, n_b, t, df, p or p_welch
   std::string figure() const;  // "<test>/<stat>" or the pointer: calibration.csv's column
   // The signed deviation in scales that the loss squares: 0 on the allowed side of a bound.

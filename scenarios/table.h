@@ -27,11 +27,11 @@ struct Column {
   Type type = Type::kReal;
   // An integer column's value that means "none" (a choice index of -1 outside a choice),
   // written as kMissing. Reals write NaN, texts the empty string, as kMissing.
-  std::optional<std::int64_t> missing;
+  std::optional<std::int64_t> missing{};
   // The cell of a row; only the one of `type` is set.
-  std::function<double(std::size_t)> real;
-  std::function<std::int64_t(std::size_t)> integer;
-  std::function<std::string_view(std::size_t)> text;
+  std::function<double(std::size_t)> real{};
+  std::function<std::int64_t(std::size_t)> integer{};
+  std::function<std::string_view(std::size_t)> text{};
 };
 
 struct Table {

@@ -51,9 +51,9 @@ struct TrialEvent {
   std::string kind;           // choice_start, fork, choice_end, mode, diverged, saturated
   int choice = -1;            // choice index, or -1
   int handle = -1;            // agent's handle, or -1
-  std::string decision_type;  // choice events: SAME, ONE, OPPO; else empty
-  std::string from, to;       // mode events: the agent's mode before and after; else empty
-  std::string cause;          // mode: why it changed (may be empty); diverged, saturated: the message
+  std::string decision_type{};  // choice events: SAME, ONE, OPPO; else empty
+  std::string from{}, to{};     // mode events: the agent's mode before and after; else empty
+  std::string cause{};          // mode: why it changed (may be empty); diverged, saturated: the message
   // One line for people and tests: "SAME", "track->fork-highlight (cause)", the message.
   std::string detail() const;
 };
@@ -79,7 +79,7 @@ struct TrialOptions {
   // holds the chunk, which is cleared after the call) instead of piling up in the log, so
   // a trial written to a file needs no memory for its samples. The last chunk comes from
   // finish(). A runner with a sink cannot snapshot.
-  std::function<void(const TrialLog&)> sample_sink;
+  std::function<void(const TrialLog&)> sample_sink{};
   std::size_t sink_rows = 4096;
 };
 

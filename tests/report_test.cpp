@@ -153,7 +153,9 @@ TEST(Findings, All28HoldOnASummaryAtEveryThreshold) {
   // The simulated column names the relation found: '~' at p = 0.05 exactly.
   for (const FindingCheck& f : check_findings(holding_summary()))
     for (const Relation& r : relations())
-      if (f.id == r.id) EXPECT_EQ(f.simulated.substr(0, 1), std::string(1, r.rel)) << f.id << ": " << f.simulated;
+      if (f.id == r.id) {
+        EXPECT_EQ(f.simulated.substr(0, 1), std::string(1, r.rel)) << f.id << ": " << f.simulated;
+      }
 }
 
 TEST(Findings, EachFailsAloneOneStepAcrossItsThreshold) {
@@ -165,7 +167,9 @@ TEST(Findings, EachFailsAloneOneStepAcrossItsThreshold) {
     ASSERT_TRUE(m.count(f.id)) << f.id;
     EXPECT_FALSE(m.at(f.id)) << f.id << ": " << f.what;
     for (const auto& [id, ok] : m)
-      if (id != f.id) EXPECT_TRUE(ok) << id << " changed when " << f.id << ": " << f.what;
+      if (id != f.id) {
+        EXPECT_TRUE(ok) << id << " changed when " << f.id << ": " << f.what;
+      }
     ++flipped[f.id];
   }
   EXPECT_EQ(flipped.size(), 28u);  // every finding has its failing case
@@ -190,8 +194,9 @@ TEST(Findings, IdsAreUniqueAndNameTests) {
   std::set<std::string_view> ids;
   for (const paper::Finding& p : paper::kFindings) {
     EXPECT_TRUE(ids.insert(p.id).second) << "duplicate finding id " << p.id;
-    if (p.check == paper::Check::kRelation || p.check == paper::Check::kStarts)
+    if (p.check == paper::Check::kRelation || p.check == paper::Check::kStarts) {
       EXPECT_NE(std::find(test_ids().begin(), test_ids().end(), p.id), test_ids().end()) << p.id;
+    }
   }
 }
 

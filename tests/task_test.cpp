@@ -217,14 +217,17 @@ TEST(TaskTest, BalancedQuotasAreLargestRemaindersForAnyWeights) {
       const double quota = p.choices_per_trial * w[k] / total;
       ASSERT_TRUE(n[k] == std::floor(quota) || n[k] == std::floor(quota) + 1) << "trial " << trial << " type " << k;
       remainder[k] = quota - std::floor(quota);
-      if (w[k] == 0.0) ASSERT_EQ(n[k], 0);
+      if (w[k] == 0.0) {
+        ASSERT_EQ(n[k], 0);
+      }
     }
     for (std::size_t a = 0; a < 3; ++a)
       for (std::size_t b = 0; b < 3; ++b) {
         const double qa = p.choices_per_trial * w[a] / total, qb = p.choices_per_trial * w[b] / total;
         const bool a_seated = n[a] > std::floor(qa), b_seated = n[b] > std::floor(qb);
-        if (a_seated && !b_seated && w[b] > 0.0)
+        if (a_seated && !b_seated && w[b] > 0.0) {
           ASSERT_GE(remainder[a], remainder[b]) << "trial " << trial << ": a leftover seat skipped a larger remainder";
+        }
       }
   }
 }
