@@ -62,9 +62,9 @@ void Human::begin_choice(double seen_cursor, const Screen& screen) {
 void Human::decide_initiative(double t, const Observation& obs) {
   // Partner initiative: its estimated goal has left the centre line, and goes beyond where
   // the subject itself aims (a partner that only follows the subject's own wander is not
-  // taking an initiative). Without information, only the centre line counts. (The estimate as felt, without the forward model's
-  // extrapolation: a velocity estimate amplifies noise, and the BODY part just before the
-  // CHOICE leaves speed in it.)
+  // taking an initiative). Without information, only the centre line counts. (The estimate
+  // as felt, without the forward model's extrapolation: a velocity estimate amplifies
+  // noise, and the BODY part just before the CHOICE leaves speed in it.)
   const double centre = obs.screen->path(t).centre, felt_goal = perception_.partner_goal_felt();
   const double off_centre = felt_goal - centre, off_own = felt_goal - (side_ == Side::kNone ? centre : motor_.intent());
   // Both beyond the threshold, on the same side: the smaller of the two counts.

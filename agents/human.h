@@ -18,9 +18,9 @@
 //   with a quicker catch-up reach (follow_time) and does not hold the partner back.
 //   Otherwise, at its start time, it leads toward its side with a minimum-jerk movement
 //   (Flash & Hogan 1985). Without information (ONE) it waits longer, holding the centre
-//   while it watches for the partner's initiative, then picks a side. When both have started toward opposite sides it
-//   persists, or yields when the force it must push with stays above its yield force for
-//   its yield time (its assertiveness).
+//   while it watches for the partner's initiative, then picks a side. When both have
+//   started toward opposite sides it persists, or yields when the force it must push
+//   with stays above its yield force for its yield time (its assertiveness).
 //   ALONE: the initiative process is the dyad's. A subject told it is alone has nobody to
 //   signal to or wait for: it picks its branch (its highlight, or either without
 //   information) and tracks it as drawn, as it tracks BODY.
