@@ -40,28 +40,30 @@
 #include "agents/robot_machine.h"
 #include "controllers/impedance.h"
 #include "controllers/min_jerk.h"
+#include "sim/field.h"
 #include "sim/random.h"
 
 namespace dyadsim::agents {
 
-// Scenario section `robot`; names are addressed by sweep scripts (robot.force_threshold_N...).
+// Scenario section `robot`; names carry their units and are addressed by sweep scripts
+// (robot.force_threshold_N...). Units, ranges and sources: visit_fields below.
 struct RobotParams {
-  double force_threshold_N = 0.7;     // N, > 0: F_threshold (paper)
-  double hold_time_s = 0.2;           // s, ≥ 0: ΔT_th, the force condition held without a break (paper)
-  double initiative_fraction = 0.3;   // (0, 1]: human initiative = cursor moved by this fraction
-                                      // of the distance from its CHOICE-start position to the branch (paper: 30 %)
+  double force_threshold_N = 0.7;     // F_threshold
+  double hold_time_s = 0.2;           // ΔT_th, the force condition held without a break
+  double initiative_fraction = 0.3;   // human initiative = cursor moved by this fraction
+                                      // of the distance from its CHOICE-start position to the branch
   // Movement start from the CHOICE start ~ N(mean, sd), clamped at 0 (paper: fitted to the
   // human data). Placeholders (a plausible human start) until fitted from simulated HFOP leaders.
-  double start_time_mean_s = 0.75;    // s, ≥ 0, placeholder
-  double start_time_sd_s = 0.15;      // s, ≥ 0, placeholder
-  double one_extra_delay_s = 0.3;     // s, ≥ 0: later start when uninformed (paper: "greater starting time"; value ours)
-  double movement_time_s = 0.6;       // s, > 0: min-jerk duration (ours: a human-like 0.5-0.7 s reach)
+  double start_time_mean_s = 0.75;
+  double start_time_sd_s = 0.15;
+  double one_extra_delay_s = 0.3;     // later start when uninformed
+  double movement_time_s = 0.6;       // min-jerk duration
   // Gains: the default rig stays clean over the whole ranges (measured, docs/robot.md);
   // damping is the limit: ≥ 30 N·s/m diverges (≈ 2 m/dt on the 14 g handle).
-  double body_stiffness_N_m = 150.0;    // N/m, (0, 5000]: BODY tracking, lowered (paper: "not too perfect"; value ours)
-  double choice_stiffness_N_m = 400.0;  // N/m, (0, 5000]: CHOICE tracking and movements (ours)
-  double damping_N_s_m = 3.0;           // N·s/m, [0, 15]: both phases (ours)
-  double lead_s = 0.1;                  // s, [0, 1]: aims at the path this far ahead (preview, ours)
+  double body_stiffness_N_m = 150.0;    // BODY tracking, lowered
+  double choice_stiffness_N_m = 400.0;  // CHOICE tracking and movements
+  double damping_N_s_m = 3.0;           // both phases
+  double lead_s = 0.1;                  // aims at the path this far ahead (preview)
   // true: only a force pushing toward the robot's own target (the partner resisting) counts;
   // false: |F| of either sign, the paper's wording taken literally.
   bool force_opposing_only = true;
@@ -70,22 +72,30 @@ struct RobotParams {
   void validate() const;
 };
 
-// Every field in declaration order as v(name, field, note), name as under the scenario's
-// `robot` section, note "range; source": for the scenario schema, --set and `dyadsim robot`.
-template <class P, class V>
-void visit_robot_params(P& p, V&& v) {
-  v("force_threshold_N", p.force_threshold_N, "> 0; paper");
-  v("hold_time_s", p.hold_time_s, ">= 0; paper");
-  v("initiative_fraction", p.initiative_fraction, "(0, 1]; paper");
-  v("start_time_mean_s", p.start_time_mean_s, ">= 0; placeholder until fitted to human data");
-  v("start_time_sd_s", p.start_time_sd_s, ">= 0; placeholder until fitted to human data");
-  v("one_extra_delay_s", p.one_extra_delay_s, ">= 0; ours (paper: a later start)");
-  v("movement_time_s", p.movement_time_s, "> 0; ours");
-  v("body_stiffness_N_m", p.body_stiffness_N_m, "(0, 5000]; ours (paper: lowered in BODY)");
-  v("choice_stiffness_N_m", p.choice_stiffness_N_m, "(0, 5000]; ours");
-  v("damping_N_s_m", p.damping_N_s_m, "[0, 15]; ours");
-  v("lead_s", p.lead_s, "[0, 1]; ours");
-  v("force_opposing_only", p.force_opposing_only, "bool; ours (false = the paper's |F| literally)");
+// Every field in declaration order as v(name, spec, field), name as under the scenario's
+// `robot` section: for the scenario schema, --set and `dyadsim robot`.
+template <sim::params_of<RobotParams> P, class V>
+void visit_fields(P& p, V&& v) {
+  using sim::Range;
+  constexpr std::string_view kFitted = "fitted: the simulated HFOP leaders' crossing times (docs/robot.md)";
+  v("force_threshold_N", {"N", Range::above(0.0), "paper: F_threshold"}, p.force_threshold_N);
+  v("hold_time_s", {"s", Range::at_least(0.0), "paper: ΔT_th"}, p.hold_time_s);
+  v("initiative_fraction", {"", Range::left_open(0.0, 1.0), "paper: 30 % of the way to the branch",
+                            "= analysis.initiative_fraction"},
+    p.initiative_fraction);
+  v("start_time_mean_s", {"s", Range::at_least(0.0), kFitted}, p.start_time_mean_s);
+  v("start_time_sd_s", {"s", Range::at_least(0.0), kFitted}, p.start_time_sd_s);
+  v("one_extra_delay_s", {"s", Range::at_least(0.0), "paper: a greater starting time when uninformed; value ours"},
+    p.one_extra_delay_s);
+  v("movement_time_s", {"s", Range::above(0.0), "fitted: the HFOP leaders' median reach (docs/robot.md); default ours"}, p.movement_time_s);
+  v("body_stiffness_N_m", {"N/m", Range::left_open(0.0, 5000.0), "fitted: the robot alone tracks BODY with the humans' ALONE error (paper: lowered, not too perfect)"},
+    p.body_stiffness_N_m);
+  v("choice_stiffness_N_m", {"N/m", Range::left_open(0.0, 5000.0), "fitted: the population's mean finger stiffness (docs/robot.md)"},
+    p.choice_stiffness_N_m);
+  v("damping_N_s_m", {"N·s/m", Range::closed(0.0, 15.0), "ours: clean on the default rig (measured)"},
+    p.damping_N_s_m);
+  v("lead_s", {"s", Range::closed(0.0, 1.0), "ours: preview of the path ahead"}, p.lead_s);
+  v("force_opposing_only", {"", {}, "ours: false is the paper's |F| literally (docs/robot.md)"}, p.force_opposing_only);
 }
 
 class Robot : public Agent {

@@ -3,35 +3,25 @@
 //                          --seed, --set: as every scenario-driven command)
 //   dyadsim robot --dot    the state machine as Graphviz, from the table the robot runs
 //                          (e.g. dyadsim robot --dot | dot -Tsvg > robot.svg)
-#include <charconv>
-#include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "agents/robot.h"
 #include "apps/commands.h"
 #include "apps/scenario_options.h"
+#include "scenarios/scenario_doc.h"
 
 namespace dyadsim::apps {
 
 namespace {
 
-std::string format_value(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
-std::string format_value(bool v) { return v ? "true" : "false"; }
-
-void print_params(const agents::RobotParams& p, std::ostream& os) {
-  char line[256];
-  std::snprintf(line, sizeof line, "%-28s %-8s %s\n", "key", "value", "range; source");
-  os << line;
-  agents::visit_robot_params(p, [&](const char* name, const auto& value, const char* note) {
-    const std::string key = std::string("robot.") + name;
-    std::snprintf(line, sizeof line, "%-28s %-8s %s\n", key.c_str(), format_value(value).c_str(), note);
-    os << line;
-  });
+// The robot.* rows of `dyadsim scenario --keys`: key, value, unit, range, source.
+void print_params(const scenarios::Scenario& s, std::ostream& os) {
+  std::istringstream lines(scenarios::keys_text(s));
+  std::string line;
+  for (bool header = true; std::getline(lines, line); header = false)
+    if (header || line.starts_with("robot.")) os << line << '\n';
 }
 
 }  // namespace
@@ -53,7 +43,7 @@ void add_robot_command(CLI::App& app) {
       std::cout << agents::robot_dot();
       return;
     }
-    print_params(o->scenario.resolve().robot, std::cout);
+    print_params(o->scenario.resolve(), std::cout);
   });
 }
 

@@ -34,6 +34,12 @@ struct CouplingParams {
   void validate() const;  // names "coupling.*"
 };
 
+template <sim::params_of<CouplingParams> P, class V>
+void visit_fields(P& p, V&& v) {
+  visit_fields(p.pid, sim::Prefixed{"pid.", v});
+  visit_fields(p.velocity, sim::Prefixed{"velocity.", v});
+}
+
 // Output of one control tick.
 struct CouplingOutput {
   std::array<double, sim::kMaxHandles> handle_force{};  // N at each tip, before the motor

@@ -2,36 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
-#include <stdexcept>
 
 namespace dyadsim::controllers {
 
-namespace {
-
-[[noreturn]] void reject(const std::string& field, double value, const std::string& expected) {
-  std::ostringstream os;
-  os << field << " = " << value << ": must be " << expected;
-  throw std::invalid_argument(os.str());
-}
-
-// A gain: finite and >= 0. NaN fails the first comparison.
-void require_gain(const std::string& field, double v) {
-  if (!(v >= 0.0)) reject(field, v, ">= 0");
-  if (!std::isfinite(v)) reject(field, v, "finite");
-}
-
-}  // namespace
-
-void PidGains::validate(const std::string& prefix) const {
-  const std::string p = prefix + ".";
-  require_gain(p + "kp", kp);
-  require_gain(p + "ki", ki);
-  require_gain(p + "kd", kd);
-  // Limits may be +infinity ("no clamp"); NaN fails both comparisons.
-  if (!(integral_limit >= 0.0)) reject(p + "integral_limit", integral_limit, ">= 0");
-  if (!(output_limit > 0.0)) reject(p + "output_limit", output_limit, "> 0");
-}
+void PidGains::validate(const std::string& prefix) const { sim::check_fields(*this, prefix + "."); }
 
 Pid::Pid(const PidGains& g) : gains_(g) { gains_.validate("pid"); }
 

@@ -15,22 +15,36 @@
 #include <limits>
 #include <string>
 
+#include "sim/field.h"
+
 namespace dyadsim::controllers {
 
 struct PidGains {
-  double kp = 0.0;  // N/m (or output unit per error unit), finite, >= 0
-  double ki = 0.0;  // N/(m·s) (output unit per error unit·s), finite, >= 0
-  double kd = 0.0;  // N·s/m (output unit per error unit/s), finite, >= 0
+  double kp = 0.0;  // N/m (or output unit per error unit)
+  double ki = 0.0;  // N/(m·s) (output unit per error unit·s)
+  double kd = 0.0;  // N·s/m (output unit per error unit/s)
   // Clamp on |ki * integral| (anti-windup). Default: no clamp.
-  double integral_limit = std::numeric_limits<double>::infinity();  // output units, >= 0 (infinity allowed)
+  double integral_limit = std::numeric_limits<double>::infinity();  // output units
   // Clamp on |output|. Default: no clamp.
-  double output_limit = std::numeric_limits<double>::infinity();  // output units, > 0 (infinity allowed)
+  double output_limit = std::numeric_limits<double>::infinity();  // output units
 
-  // Throws std::invalid_argument naming prefix, field and the bad value, e.g.
-  // validate("coupling.pid") on kp = -1 gives "coupling.pid.kp = -1: must be >= 0".
-  // NaN is rejected everywhere; infinity only for the two limits.
+  // Checks the ranges of visit_fields, keys under prefix: validate("coupling.pid") on
+  // kp = -1 throws sim::ParamError {coupling.pid.kp, -1, in [0, inf) N/m}. NaN is rejected
+  // everywhere; infinity only for the two limits.
   void validate(const std::string& prefix) const;
 };
+
+// The gains as the coupling uses them (units of a position-to-force PID).
+template <sim::params_of<PidGains> P, class V>
+void visit_fields(P& p, V&& v) {
+  constexpr std::string_view kTuned = "ours: tuned with dyadsim probe on the default rig (docs/rig.md)";
+  v("kp", {"N/m", sim::Range::at_least(0.0), kTuned}, p.kp);
+  v("ki", {"N/(m·s)", sim::Range::at_least(0.0), kTuned}, p.ki);
+  v("kd", {"N·s/m", sim::Range::at_least(0.0), kTuned}, p.kd);
+  v("integral_limit", {"N", sim::Range::closed(0.0, sim::kInf), kTuned}, p.integral_limit);
+  v("output_limit", {"N", sim::Range::left_open(0.0, sim::kInf), "ours: about the motor's maximum at the tip"},
+    p.output_limit);
+}
 
 class Pid {
  public:

@@ -18,23 +18,26 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/field.h"
+
 namespace dyadsim::controllers {
 
 struct VelocityEstimatorParams {
   // Low-pass cutoff. The upper bound depends on the loop period and is checked by the
   // VelocityEstimator constructor.
-  double cutoff_hz = 200.0;  // Hz, (0, 1/(2 dt)]
+  double cutoff_hz = 200.0;
 
-  // Throws std::invalid_argument naming prefix, field and the bad value, e.g.
-  // "coupling.velocity.cutoff_hz = 0: must be > 0". NaN and infinity rejected.
-  void validate(const std::string& prefix) const {
-    if (!(std::isfinite(cutoff_hz) && cutoff_hz > 0.0)) {
-      std::ostringstream os;
-      os << prefix << ".cutoff_hz = " << cutoff_hz << ": must be finite and > 0";
-      throw std::invalid_argument(os.str());
-    }
-  }
+  // Checks the range of visit_fields, keys under prefix; throws sim::ParamError, e.g.
+  // {coupling.velocity.cutoff_hz, 0, in (0, inf) Hz}. NaN and infinity rejected.
+  void validate(const std::string& prefix) const { sim::check_fields(*this, prefix + "."); }
 };
+
+template <sim::params_of<VelocityEstimatorParams> P, class V>
+void visit_fields(P& p, V&& v) {
+  v("cutoff_hz", {"Hz", sim::Range::above(0.0), "ours: smooths the 19 µm encoder counts, ≈ 0.8 ms lag",
+                  "<= 1/(2 rig.control_dt)"},
+    p.cutoff_hz);
+}
 
 class VelocityEstimator {
  public:

@@ -202,17 +202,10 @@ CalibrationSpec load_calibration_spec(const std::filesystem::path& file) {
 CalibrationResult calibrate(const scenarios::Scenario& start, const CalibrationSpec& spec, int jobs,
                             const std::function<void(const CalibrationStep&)>& progress) {
   const size_t n = spec.parameters.size();
-  // The parameters' current values, read back through the scenario's own text form.
+  // The parameters' current values, by key.
   std::vector<double> x(n), step(n);
-  const auto resolved = YAML::Load(scenarios::to_yaml(start));
   for (size_t i = 0; i < n; ++i) {
-    YAML::Node node = YAML::Clone(resolved);
-    const std::string& key = spec.parameters[i].key;
-    for (size_t a = 0, b = 0; b != std::string::npos; a = b + 1) {
-      b = key.find('.', a);
-      node = node[key.substr(a, b - a)];
-    }
-    x[i] = node.as<double>();
+    x[i] = scenarios::get_number(start, spec.parameters[i].key, "calibrate");
     step[i] = spec.parameters[i].step;
   }
 
@@ -222,7 +215,7 @@ CalibrationResult calibrate(const scenarios::Scenario& start, const CalibrationS
     st.evaluation = static_cast<int>(result.steps.size());
     st.values = v;
     scenarios::Scenario s = start;
-    for (size_t i = 0; i < n; ++i) scenarios::apply_override(s, spec.parameters[i].key + "=" + format(v[i]));
+    for (size_t i = 0; i < n; ++i) scenarios::set(s, spec.parameters[i].key, v[i], "calibrate");
     try {
       s.validate();
       valid = true;

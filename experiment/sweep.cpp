@@ -59,22 +59,26 @@ SweepPlan plan_sweep(const scenarios::Scenario& base, const std::vector<SweepAxi
       if (a.key == fitted)
         throw std::invalid_argument("--grid " + a.key + ": this key is fitted from the simulated HFOP leaders in every "
                                     "cell (docs/robot.md), so a grid over it would not change the robot");
-  // The cartesian product, the last axis fastest.
-  std::vector<std::vector<std::string>> sets{{}};
+  // The cartesian product, the last axis fastest: each cell one value index per axis.
+  std::vector<std::vector<size_t>> picks{{}};
   for (const SweepAxis& a : axes) {
-    std::vector<std::vector<std::string>> next;
-    for (const auto& c : sets)
-      for (const std::string& v : a.values) {
+    std::vector<std::vector<size_t>> next;
+    for (const auto& c : picks)
+      for (size_t v = 0; v < a.values.size(); ++v) {
         next.push_back(c);
-        next.back().push_back(a.key + "=" + v);
+        next.back().push_back(v);
       }
-    sets = std::move(next);
+    picks = std::move(next);
   }
-  for (auto& c : sets) {
-    scenarios::Scenario s = base;
-    for (const std::string& set : c) scenarios::apply_override(s, set);
-    s.validate();  // a bad cell fails before anything runs
-    plan.cells.push_back({std::move(c), std::move(s)});
+  for (const auto& c : picks) {
+    SweepCell cell{{}, base};
+    for (size_t k = 0; k < axes.size(); ++k) {
+      const std::string& value = axes[k].values[c[k]];
+      cell.sets.push_back(axes[k].key + "=" + value);
+      scenarios::set_text(cell.scenario, axes[k].key, value, "--set " + scenarios::clip_value(cell.sets.back()));
+    }
+    cell.scenario.validate();  // a bad cell fails before anything runs
+    plan.cells.push_back(std::move(cell));
   }
   plan.robot_only = true;
   for (const SweepAxis& a : axes) plan.robot_only = plan.robot_only && a.key.rfind("robot.", 0) == 0;

@@ -81,7 +81,7 @@ void bind_scenario(py::module_& m) {
           py::arg("values"),
           "Sets several keys in order, then validates once, as repeated --set do (for keys valid only together).")
       .def(
-          "get", [](const Scenario& s, const std::string& key) { return to_python(scenarios::scenario_value(s, key, "get")); },
+          "get", [](const Scenario& s, const std::string& key) { return to_python(scenarios::get(s, key)); },
           py::arg("key"), "The value of one key (float, int, bool, str, or a list for task.decision_weights).")
       .def_static("keys", &scenarios::scenario_keys, "Every key, in the order dyadsim scenario prints them.")
       .def("to_yaml", &scenarios::to_yaml, "The resolved scenario as YAML: every key (scenario.resolved.yaml).")

@@ -5,6 +5,7 @@ add_library(dyadsim_scenarios
   task.cpp
   scenario.cpp
   scenario_text.cpp
+  scenario_doc.cpp
   scenario_validate.cpp
   protocol.cpp
   screen.cpp

@@ -12,110 +12,21 @@
 #include <fstream>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <system_error>
 #include <type_traits>
+#include <utility>
 #include <variant>
 
 namespace dyadsim::scenarios {
 
 namespace {
 
-// ---- The schema ----------------------------------------------------------------------
-// Every field of a Scenario, once, in the order the YAML and --help show them; the keys of
-// a group stay contiguous. Loading, overriding, emitting and scenario_keys() are derived
-// from this list. S is Scenario or const Scenario; v is called as v(key_path, field) with
-// field a double, int, std::uint64_t, std::array<double, 3> or DecisionScheme.
-// "humans.<trait><suffix>", built once per trait and kept for the program's life.
-const std::string& trait_key(int i, std::string_view suffix) {
-  static const auto keys = [] {
-    std::array<std::array<std::string, 2>, agents::kTraitCount> k;
-    for (int t = 0; t < agents::kTraitCount; ++t) {
-      const std::string base = "humans." + std::string(agents::trait_table()[t].name);
-      k[t] = {base + ".mean", base + ".sd"};
-    }
-    return k;
-  }();
-  return keys[i][suffix == ".mean" ? 0 : 1];
-}
-
-// "robot.<name>", kept for the program's life (names are string literals of robot.h).
-const std::string& robot_key(const char* name) {
-  static std::map<const char*, std::string> keys;
-  static std::mutex m;
-  std::lock_guard lock(m);
-  auto [it, inserted] = keys.try_emplace(name);
-  if (inserted) it->second = "robot." + std::string(name);
-  return it->second;
-}
-
-template <class S, class V>
-void visit_fields(S& s, V&& v) {
-  v("seed", s.seed);
-  auto& h = s.rig.handle;
-  v("rig.handle.handle_radius", h.handle_radius);
-  v("rig.handle.sector_radius", h.sector_radius);
-  v("rig.handle.capstan_radius", h.capstan_radius);
-  v("rig.handle.rotor_inertia", h.rotor_inertia);
-  v("rig.handle.sector_inertia", h.sector_inertia);
-  v("rig.handle.stall_torque", h.stall_torque);
-  v("rig.handle.cable_stiffness", h.cable_stiffness);
-  v("rig.handle.cable_damping", h.cable_damping);
-  v("rig.handle.coulomb_friction", h.coulomb_friction);
-  v("rig.handle.viscous_friction", h.viscous_friction);
-  v("rig.handle.encoder_counts_per_rev", h.encoder_counts_per_rev);
-  v("rig.handle.force_noise_sd", h.force_noise_sd);
-  v("rig.handle.force_bandwidth_hz", h.force_bandwidth_hz);
-  v("rig.object.mass", s.rig.object.mass);
-  v("rig.object.damping", s.rig.object.damping);
-  v("rig.control_dt", s.rig.control_dt);
-  v("rig.substeps", s.rig.substeps);
-  v("rig.divergence_speed", s.rig.divergence_speed);
-  v("rig.saturation_limit", s.rig.saturation_limit);
-  auto& pid = s.control.coupling.pid;
-  v("coupling.pid.kp", pid.kp);
-  v("coupling.pid.ki", pid.ki);
-  v("coupling.pid.kd", pid.kd);
-  v("coupling.pid.integral_limit", pid.integral_limit);
-  v("coupling.pid.output_limit", pid.output_limit);
-  v("coupling.velocity.cutoff_hz", s.control.coupling.velocity.cutoff_hz);
-  auto& t = s.task;
-  v("task.scroll_speed", t.scroll_speed);
-  v("task.trial_duration", t.trial_duration);
-  v("task.choices_per_trial", t.choices_per_trial);
-  v("task.choice_straight", t.choice_straight);
-  v("task.fork_transition", t.fork_transition);
-  v("task.branch_hold", t.branch_hold);
-  v("task.merge_transition", t.merge_transition);
-  v("task.x_max", t.x_max);
-  v("task.body_amplitude", t.body_amplitude);
-  v("task.green_below", t.green_below);
-  v("task.red_above", t.red_above);
-  v("task.decision_weights", t.decision_weights);
-  v("task.decision_scheme", t.decision_scheme);
-  auto& p = s.protocol;
-  v("protocol.dyads", p.dyads);
-  v("protocol.trials_per_condition", p.trials_per_condition);
-  v("protocol.order_a_probability", p.order_a_probability);
-  v("protocol.robot_alone_trials", p.robot_alone_trials);
-  auto& a = s.analysis;
-  v("analysis.window", a.window);
-  v("analysis.initiative_fraction", a.initiative_fraction);
-  v("analysis.completion_fraction", a.completion_fraction);
-  v("analysis.predictor_time", a.predictor_time);
-  v("analysis.grid_step", a.grid_step);
-  v("analysis.include_training", a.include_training);
-  for (int i = 0; i < agents::kTraitCount; ++i) {
-    v(trait_key(i, ".mean"), s.humans.traits[i].mean);
-    v(trait_key(i, ".sd"), s.humans.traits[i].sd);
-  }
-  agents::visit_robot_params(s.robot, [&](const char* name, auto& field, const char*) { v(robot_key(name), field); });
-}
-
-// Key paths and the groups (maps) above them, derived from visit_fields.
+// ---- The schema (visit_fields, scenario.h) ------------------------------------------
+// Key paths and the groups (maps) above them, derived from visit_fields; a group's keys
+// are contiguous.
 struct Schema {
   std::vector<std::string> keys;  // schema order
   std::set<std::string> groups;   // every proper prefix: "rig", "rig.handle", ...
@@ -142,7 +53,7 @@ const Schema& schema() {
   static const Schema kSchema = [] {
     Schema s;
     Scenario dummy;
-    visit_fields(dummy, [&](std::string_view key, auto&) {
+    visit_fields(dummy, [&](std::string_view key, const sim::FieldSpec&, auto&) {
       s.keys.emplace_back(key);
       for (std::size_t dot = key.find('.'); dot != std::string_view::npos; dot = key.find('.', dot + 1))
         s.groups.emplace(key.substr(0, dot));
@@ -185,7 +96,7 @@ std::string quote(std::string_view text) { return "'" + clip_value(text) + "'"; 
 [[noreturn]] void fail(const Where& w, const std::string& what) {
   std::string msg = w.source + ": " + (w.key.empty() ? "" : clip_value(w.key) + ": ") + what;
   if (w.line >= 0) msg += " (line " + std::to_string(w.line + 1) + ")";
-  throw ScenarioError(msg);
+  throw ScenarioError(msg, w.key);
 }
 
 // What a node is, for "got ...": a quoted or tagged scalar is a string, not a number.
@@ -292,7 +203,7 @@ void parse(const YAML::Node& n, const Where& w, DecisionScheme& out) {
 
 // Parses `node` into the field at `key`, a key of the schema.
 void assign(Scenario& s, std::string_view key, const YAML::Node& node, const Where& w) {
-  visit_fields(s, [&](std::string_view name, auto& field) {
+  visit_fields(s, [&](std::string_view name, const sim::FieldSpec&, auto& field) {
     if (name == key) parse(node, w, field);
   });
 }
@@ -301,10 +212,10 @@ std::string emit(double v) { return format_number(v); }
 std::string emit(bool v) { return v ? "true" : "false"; }
 std::string emit(std::integral auto v) { return std::to_string(v); }
 std::string emit(DecisionScheme d) { return std::string(to_string(d)); }
-std::string emit(const std::array<double, 3>& w) {
-  return "[" + format_number(w[0]) + ", " + format_number(w[1]) + ", " + format_number(w[2]) +
-         "]  # SAME, ONE, OPPO";
+std::string list_text(const std::array<double, 3>& w) {
+  return "[" + format_number(w[0]) + ", " + format_number(w[1]) + ", " + format_number(w[2]) + "]";
 }
+std::string emit(const std::array<double, 3>& w) { return list_text(w) + "  # SAME, ONE, OPPO"; }
 
 // ---- Documents -----------------------------------------------------------------------
 
@@ -343,16 +254,61 @@ std::string override_key(std::string_view assignment) {
   return std::string(s);
 }
 
-// The key path a validation message starts with: the longest key followed by the end, a
-// space, '[', ':' or '='. Empty if none.
-std::string key_named_by(std::string_view message) {
-  std::string best;
-  for (const std::string& k : schema().keys) {
-    if (message.substr(0, k.size()) != k || k.size() <= best.size()) continue;
-    const bool ends = message.size() == k.size();
-    if (ends || std::string_view(" [:=").find(message[k.size()]) != std::string_view::npos) best = k;
+// ---- Typed values (get / set) --------------------------------------------------------
+
+std::string kind_of(const ScenarioValue& v) {
+  static constexpr std::array<const char*, 6> kKinds = {"a number", "an integer", "an integer >= 0",
+                                                        "true or false", "a name", "a list of 3 numbers"};
+  return kKinds[v.index()];
+}
+
+// Stores `value` into a field of type T, or fails naming what T takes.
+template <class T>
+void store(T& field, const ScenarioValue& value, const Where& w) {
+  const auto wrong = [&](const std::string& expected) {
+    fail(w, "expected " + expected + ", got " + kind_of(value));
+  };
+  const double* d = std::get_if<double>(&value);
+  const std::int64_t* i = std::get_if<std::int64_t>(&value);
+  const std::uint64_t* u = std::get_if<std::uint64_t>(&value);
+  if constexpr (std::is_same_v<T, double>) {
+    if (d) field = *d;
+    else if (i) field = static_cast<double>(*i);
+    else if (u) field = static_cast<double>(*u);
+    else wrong("a number");
+  } else if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    // A whole double in T's range is taken as that integer (calibration steps by doubles).
+    const std::string expected = std::is_signed_v<T> ? "an integer" : "an integer >= 0";
+    if (i && std::in_range<T>(*i)) field = static_cast<T>(*i);
+    else if (u && std::in_range<T>(*u)) field = static_cast<T>(*u);
+    else if (d && std::trunc(*d) == *d && *d >= static_cast<double>(std::numeric_limits<T>::min()) &&
+             *d < std::ldexp(1.0, std::numeric_limits<T>::digits))
+      field = static_cast<T>(*d);
+    else fail(w, "expected " + expected + ", got " + (d ? format_number(*d) : i ? std::to_string(*i) : u ? std::to_string(*u) : kind_of(value)));
+  } else if constexpr (std::is_same_v<T, bool>) {
+    if (const bool* b = std::get_if<bool>(&value)) field = *b;
+    else wrong("true or false");
+  } else if constexpr (std::is_same_v<T, std::array<double, 3>>) {
+    if (const auto* a = std::get_if<std::array<double, 3>>(&value)) field = *a;
+    else wrong("a list of 3 numbers [SAME, ONE, OPPO]");
+  } else {
+    static_assert(std::is_same_v<T, DecisionScheme>);
+    const std::string expected = "one of " + std::string(to_string(DecisionScheme::kBalanced)) + ", " +
+                                 std::string(to_string(DecisionScheme::kIndependent));
+    const std::string* name = std::get_if<std::string>(&value);
+    if (!name) wrong(expected);
+    const std::optional<DecisionScheme> scheme = decision_scheme_from_string(*name);
+    if (!scheme) fail(w, "expected " + expected + ", got " + quote(*name));
+    field = *scheme;
   }
-  return best;
+}
+
+// The checks before any value: `key` names a value of the schema.
+void require_key(std::string_view key, const std::string& source) {
+  const Schema& sch = schema();
+  if (sch.is_group(key))
+    fail({source, "", -1}, quote(key) + " is a group of keys, not a value: set one of " + sch.children(key) + " under it");
+  if (!sch.is_key(key)) fail_unknown({source, "", -1}, std::string(key));
 }
 
 }  // namespace
@@ -374,7 +330,9 @@ Scenario load_scenario_string(std::string_view yaml, std::string_view source_nam
   walk(docs[0], "", s, doc.source);
   try {
     s.validate();
-  } catch (const std::invalid_argument& e) {
+  } catch (const sim::ParamError& e) {
+    throw ScenarioError(doc.source, e.violation);
+  } catch (const std::invalid_argument& e) {  // a part's own check, beyond its declaration
     throw ScenarioError(doc.source + ": " + e.what());
   }
   return s;
@@ -393,18 +351,11 @@ Scenario load_scenario_file(const std::filesystem::path& file, const Scenario& b
   return load_scenario_string(text.str(), w.source, base);
 }
 
-void apply_override(Scenario& scenario, std::string_view assignment) {
-  const Schema& sch = schema();
-  Where w{"--set " + clip_value(assignment), "", -1};
-  const std::size_t eq = assignment.find('=');
-  if (eq == std::string_view::npos) fail(w, "expected key.path=value (no '=')");
-  const std::string key = override_key(assignment);
-  if (key.empty()) fail(w, "expected key.path=value (no key before '=')");
-  if (sch.is_group(key))
-    fail(w, quote(key) + " is a group of keys, not a value: set one of " + sch.children(key) + " under it");
-  if (!sch.is_key(key)) fail_unknown(w, key);
-  w.key = key;
-  const std::string text(assignment.substr(eq + 1));
+void set_text(Scenario& scenario, std::string_view key, std::string_view yaml_value, std::string_view source) {
+  const std::string src(source);
+  require_key(key, src);
+  const Where w{src, std::string(key), -1};
+  const std::string text(yaml_value);
   YAML::Node node;
   try {
     node = YAML::Load(text);
@@ -412,6 +363,15 @@ void apply_override(Scenario& scenario, std::string_view assignment) {
     fail(w, "the value " + quote(text) + " is not valid YAML: " + e.msg);
   }
   assign(scenario, key, node, w);
+}
+
+void apply_override(Scenario& scenario, std::string_view assignment) {
+  const std::string source = "--set " + clip_value(assignment);
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string_view::npos) fail({source, "", -1}, "expected key.path=value (no '=')");
+  const std::string key = override_key(assignment);
+  if (key.empty()) fail({source, "", -1}, "expected key.path=value (no key before '=')");
+  set_text(scenario, key, assignment.substr(eq + 1), source);
 }
 
 Scenario resolve_scenario(const std::filesystem::path& file, std::span<const std::string> overrides) {
@@ -422,47 +382,67 @@ Scenario resolve_scenario(const std::filesystem::path& file, std::span<const std
 Scenario resolve_scenario(const Scenario& base, std::string_view base_name, std::span<const std::string> overrides) {
   Scenario s = base;
   for (const std::string& a : overrides) apply_override(s, a);
-  try {
-    s.validate();
-  } catch (const std::invalid_argument& e) {
-    // Blame the last --set of the key the message names; else all of them, since the
-    // file (or the defaults) validated alone.
-    const std::string key = key_named_by(e.what());
+  // Blame the last --set of the key the error names; else all of them, since the file (or
+  // the defaults) validated alone.
+  const auto blame = [&](std::string_view key) {
+    const std::string_view base_key = key.substr(0, key.find('['));  // task.decision_weights[1]
     std::string source;
     for (auto it = overrides.rbegin(); it != overrides.rend() && source.empty(); ++it)
-      if (!key.empty() && override_key(*it) == key) source = "--set " + clip_value(*it);
+      if (!base_key.empty() && override_key(*it) == base_key) source = "--set " + clip_value(*it);
     if (source.empty())
       for (const std::string& a : overrides) source += (source.empty() ? "--set " : " --set ") + clip_value(a);
-    if (source.empty()) source = base_name;
-    throw ScenarioError(source + ": " + e.what());
+    return source.empty() ? std::string(base_name) : source;
+  };
+  try {
+    s.validate();
+  } catch (const sim::ParamError& e) {
+    throw ScenarioError(blame(e.violation.key), e.violation);
+  } catch (const std::invalid_argument& e) {  // a part's own check, beyond its declaration
+    throw ScenarioError(blame("") + ": " + e.what());
   }
   return s;
 }
 
-ScenarioValue scenario_value(const Scenario& scenario, std::string_view key, std::string_view source) {
+ScenarioValue get(const Scenario& scenario, std::string_view key, std::string_view source) {
+  require_key(key, std::string(source));
   std::optional<ScenarioValue> out;
-  visit_fields(scenario, [&](std::string_view name, const auto& field) {
+  visit_fields(scenario, [&](std::string_view name, const sim::FieldSpec&, const auto& field) {
     using T = std::decay_t<decltype(field)>;
     if (name != key) return;
     if constexpr (std::is_same_v<T, DecisionScheme>) out = std::string(to_string(field));
     else if constexpr (std::is_same_v<T, int>) out = std::int64_t{field};
     else out = field;
   });
-  if (!out) fail_unknown({std::string(source), "", -1}, std::string(key));
   return *out;
+}
+
+void set(Scenario& scenario, std::string_view key, const ScenarioValue& value, std::string_view source) {
+  require_key(key, std::string(source));
+  const Where w{std::string(source), std::string(key), -1};
+  visit_fields(scenario, [&](std::string_view name, const sim::FieldSpec&, auto& field) {
+    if (name == key) store(field, value, w);
+  });
+}
+
+double get_number(const Scenario& scenario, std::string_view key, std::string_view source) {
+  const ScenarioValue v = get(scenario, key, source);
+  if (const double* d = std::get_if<double>(&v)) return *d;
+  if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
+  if (const std::uint64_t* u = std::get_if<std::uint64_t>(&v)) return static_cast<double>(*u);
+  fail({std::string(source), std::string(key), -1}, "not a number: it is " + kind_of(v));
 }
 
 std::string to_yaml(const Scenario& scenario) {
   std::string out =
       "# dyadsim scenario, fully resolved (struct defaults <- scenario file <- --set): every key.\n";
-  std::vector<std::string_view> open;  // the maps holding the previous key
-  visit_fields(scenario, [&](std::string_view key, const auto& value) {
-    std::vector<std::string_view> parts;  // "rig", "handle", "sector_radius"
+  std::vector<std::string> open;  // the maps holding the previous key (keys are temporaries)
+  visit_fields(scenario, [&](std::string_view key, const sim::FieldSpec&, const auto& value) {
+    std::vector<std::string> parts;  // "rig", "handle", "sector_radius"
     for (std::size_t start = 0, dot = 0; dot != std::string_view::npos; start = dot + 1) {
       dot = key.find('.', start);
-      parts.push_back(key.substr(start, dot - start));
+      parts.emplace_back(key.substr(start, dot - start));
     }
-    const std::string_view leaf = parts.back();
+    const std::string leaf = parts.back();
     parts.pop_back();
     std::size_t common = 0;
     while (common < open.size() && common < parts.size() && open[common] == parts[common]) ++common;
@@ -476,5 +456,16 @@ std::string to_yaml(const Scenario& scenario) {
 }
 
 std::vector<std::string> scenario_keys() { return schema().keys; }
+
+std::string to_text(const ScenarioValue& value) {
+  return std::visit(
+      [](const auto& v) -> std::string {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, std::string>) return v;
+        else if constexpr (std::is_same_v<T, std::array<double, 3>>) return list_text(v);
+        else return emit(v);
+      },
+      value);
+}
 
 }  // namespace dyadsim::scenarios

@@ -5,10 +5,12 @@
 #include <string>
 #include <string_view>
 
+#include "sim/field.h"
+
 namespace dyadsim::scenarios {
 
 // Shortest decimal form that reads back to the same double; YAML's .inf, -.inf, .nan.
-std::string format_number(double v);
+using sim::format_number;
 
 // Levenshtein distance, for "did you mean" suggestions.
 std::size_t edit_distance(std::string_view a, std::string_view b);

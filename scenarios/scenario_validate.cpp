@@ -1,47 +1,32 @@
 // Validation of the parts of a Scenario that no other folder owns, and of what no part
-// can check alone (scenario.h, Scenario::validate).
-#include <cmath>
-#include <stdexcept>
+// can check alone (scenario.h, Scenario::validate). The ranges are declared in the
+// visit_fields of each struct; here the rules across fields.
 #include <string>
+#include <string_view>
 
 #include "scenarios/scenario.h"
 #include "scenarios/scenario_text.h"
 
 namespace dyadsim::scenarios {
 
-namespace {
+using sim::reject;
 
-[[noreturn]] void reject(const std::string& field, double value, const std::string& expected) {
-  throw std::invalid_argument(field + " = " + format_number(value) + ": must be " + expected);
-}
-
-}  // namespace
-
-void ProtocolParams::validate() const {
-  if (dyads < 1) reject("protocol.dyads", dyads, "an integer >= 1");
-  if (trials_per_condition < 1)
-    reject("protocol.trials_per_condition", trials_per_condition, "an integer >= 1");
-  if (!(order_a_probability >= 0.0 && order_a_probability <= 1.0))  // NaN fails too
-    reject("protocol.order_a_probability", order_a_probability, "a number in [0, 1]");
-  if (robot_alone_trials < 0) reject("protocol.robot_alone_trials", robot_alone_trials, "an integer >= 0");
-}
+void ProtocolParams::validate() const { sim::check_fields(*this, "protocol."); }
 
 void AnalysisParams::validate() const {
-  auto in = [](double v, double lo, double hi, bool lo_open) {
-    return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
-  };
-  if (!in(window, 0.0, 10.0, true)) reject("analysis.window", window, "in (0, 10] s");
-  if (!(in(initiative_fraction, 0.0, 1.0, true) && initiative_fraction < 1.0))
-    reject("analysis.initiative_fraction", initiative_fraction, "in (0, 1)");
-  if (!in(completion_fraction, 0.0, 1.0, true))
-    reject("analysis.completion_fraction", completion_fraction, "in (0, 1]");
-  if (!in(predictor_time, 0.0, window, true))
-    reject("analysis.predictor_time", predictor_time, "in (0, analysis.window] s");
-  if (!in(grid_step, 0.0, predictor_time, true))
-    reject("analysis.grid_step", grid_step, "in (0, analysis.predictor_time] s");
+  sim::check_fields(*this, "analysis.");
+  if (!(predictor_time <= window)) reject("analysis.predictor_time", predictor_time, "<= analysis.window = " + format_number(window) + " s");
+  if (!(grid_step <= predictor_time))
+    reject("analysis.grid_step", grid_step, "<= analysis.predictor_time = " + format_number(predictor_time) + " s");
 }
 
 void Scenario::validate() const {
+  // Every declared range first, so that each error is typed with its full key; then each
+  // part's rules across its fields. The robot's and the population's own validate()
+  // (agents/) check the same ranges (tests/schema_test.cpp holds them to agreement).
+  visit_fields(*this, [](std::string_view key, const sim::FieldSpec& f, const auto& value) {
+    sim::check_field(key, f, value);
+  });
   rig.validate();
   control.validate();
   task.validate();

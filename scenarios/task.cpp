@@ -18,27 +18,6 @@ namespace {
 constexpr std::array<DecisionType, 3> kDecisionTypes = {DecisionType::kSame, DecisionType::kOne,
                                                         DecisionType::kOppo};
 
-// Shortest decimal form that reads back to the same double; -0 is printed as 0.
-std::string format_number(double v) {
-  if (v == 0.0) v = 0.0;
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
-
-[[noreturn]] void reject(std::string_view field, std::string_view rule, double value) {
-  throw std::invalid_argument("task." + std::string(field) + " must be " + std::string(rule) +
-                              " (got " + format_number(value) + ")");
-}
-
-void require_positive(std::string_view field, double v) {
-  if (!std::isfinite(v) || !(v > 0.0)) reject(field, "finite and > 0", v);
-}
-
-void require_non_negative(std::string_view field, double v) {
-  if (!std::isfinite(v) || !(v >= 0.0)) reject(field, "finite and >= 0", v);
-}
-
 // Quintic smoothstep (min-jerk position profile): 0 → 1 on u ∈ [0, 1], zero velocity and
 // acceleration at both ends.
 double smoothstep5(double u) { return u * u * u * (10.0 + u * (-15.0 + 6.0 * u)); }
@@ -190,35 +169,18 @@ std::optional<DecisionScheme> decision_scheme_from_string(std::string_view s) {
   return std::nullopt;
 }
 
+// The ranges are declared once, in task.h's visit_fields; here the rules across fields.
 void TaskParams::validate() const {
-  if (!(scroll_speed >= 0.001 && scroll_speed <= 1.0)) reject("scroll_speed", "in [0.001, 1] m/s", scroll_speed);
-  require_positive("trial_duration", trial_duration);
-  if (!(trial_duration <= 3600.0)) reject("trial_duration", "<= 3600 s (an hour)", trial_duration);
-  if (choices_per_trial < 0 || choices_per_trial > 1000)
-    reject("choices_per_trial", "an integer in [0, 1000]", choices_per_trial);
-  require_non_negative("choice_straight", choice_straight);
-  require_positive("fork_transition", fork_transition);
-  require_non_negative("branch_hold", branch_hold);
-  require_positive("merge_transition", merge_transition);
-  require_positive("x_max", x_max);
-  require_non_negative("body_amplitude", body_amplitude);
-  require_positive("green_below", green_below);
-  if (!std::isfinite(red_above) || !(red_above >= green_below)) {
-    reject("red_above", "finite and >= task.green_below (" + format_number(green_below) + ")",
-           red_above);
-  }
-  static constexpr std::array<std::string_view, 3> kWeightNames = {
-      "decision_weights[0] (SAME)", "decision_weights[1] (ONE)", "decision_weights[2] (OPPO)"};
-  for (std::size_t k = 0; k < 3; ++k) require_non_negative(kWeightNames[k], decision_weights[k]);
+  sim::check_fields(*this, "task.");
+  if (!(red_above >= green_below))
+    sim::reject("task.red_above", red_above, ">= task.green_below = " + sim::format_number(green_below) + " m");
   const double total = decision_weights[0] + decision_weights[1] + decision_weights[2];
-  if (!(total > 0.0)) reject("decision_weights", "of positive sum", total);
-  if (!(body_duration() > 0.0)) {
-    reject("choices_per_trial",
-           "such that choices_per_trial * " + format_number(choice_duration()) +
-               " s of CHOICE parts leave room for BODY parts in task.trial_duration = " +
-               format_number(trial_duration) + " s",
-           choices_per_trial);
-  }
+  if (!(total > 0.0)) sim::reject("task.decision_weights", total, "of positive sum (SAME + ONE + OPPO)");
+  if (!(body_duration() > 0.0))
+    sim::reject("task.choices_per_trial", choices_per_trial,
+                "such that choices_per_trial * " + sim::format_number(choice_duration()) +
+                    " s of CHOICE parts leave room for BODY parts in task.trial_duration = " +
+                    sim::format_number(trial_duration) + " s");
 }
 
 Task Task::generate(const TaskParams& params, const sim::StreamKey& key) {
@@ -333,7 +295,7 @@ CursorColour Task::colour_for(double cursor_x, double t) const {
 void write_path_csv(const Task& task, double dt, std::ostream& out) {
   if (!std::isfinite(dt) || !(dt > 0.0)) {
     throw std::invalid_argument("write_path_csv: dt must be finite and > 0 (got " +
-                                format_number(dt) + ")");
+                                sim::format_number(dt) + ")");
   }
   // Rows with i·dt < trial_duration; the small slack keeps 120 / 0.001 at 120000 rows
   // whichever way the division rounds.

@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "agents/agent.h"
+#include "sim/field.h"
 #include "sim/random.h"
 
 namespace dyadsim::scenarios {
@@ -67,31 +68,31 @@ std::optional<DecisionType> decision_type_from_string(std::string_view s);
 std::optional<DecisionScheme> decision_scheme_from_string(std::string_view s);
 
 struct TaskParams {
-  // m/s, [0.001, 1]: screen distance ahead = time ahead · speed. Below 1 mm/s a screen's
-  // preview reaches far past the trial and the agents' look-ahead grows without use
-  // (1e-300 ran for ever); above 1 m/s the path crosses the screen in a blink.
+  // Screen distance ahead = time ahead · speed. Below 1 mm/s a screen's preview reaches far
+  // past the trial and the agents' look-ahead grows without use (1e-300 ran for ever);
+  // above 1 m/s the path crosses the screen in a blink.
   double scroll_speed = 0.035;
-  // s, (0, 3600]: up to an hour (the paper's trials are 120 s); the ticks of a trial are
-  // also checked against the rig's step (Scenario::validate), so that its log fits in memory.
+  // Up to an hour (the paper's trials are 120 s); the ticks of a trial are also checked
+  // against the rig's step (Scenario::validate), so that its log fits in memory.
   double trial_duration = 120.0;
-  int choices_per_trial = 16;      // [0, 1000]; must leave room for the BODY parts (see above)
-  double choice_straight = 1.0;    // s, ≥ 0: straight centre line before the fork
-  // s, > 0: split from the centre to ∓x_max. The paper does not give it; its subjects,
-  // tracking with a 4 s preview, cross 30 % of X_MAX 0.899 s after the CHOICE start and end
-  // their motion about 0.2 s later, so the branches must be open by about 1.1-1.2 s: 0.2 s.
+  int choices_per_trial = 16;      // must leave room for the BODY parts (see above)
+  double choice_straight = 1.0;    // straight centre line before the fork
+  // Split from the centre to ∓x_max. The paper does not give it; its subjects, tracking
+  // with a 4 s preview, cross 30 % of X_MAX 0.899 s after the CHOICE start and end their
+  // motion about 0.2 s later, so the branches must be open by about 1.1-1.2 s: 0.2 s.
   // (With 0.5 s the calibrated subjects were a third of a second early for the path.)
   double fork_transition = 0.2;
-  double branch_hold = 3.0;        // s, ≥ 0: straight on the branches
-  double merge_transition = 0.5;   // s, > 0: merge from ∓x_max back to the centre
-  double x_max = 0.025;            // m, > 0: branch offset (paper: 80 px ≈ 25 mm)
-  double body_amplitude = 0.015;   // m, ≥ 0: peak of the BODY bump
+  double branch_hold = 3.0;        // straight on the branches
+  double merge_transition = 0.5;   // merge from ∓x_max back to the centre
+  double x_max = 0.025;            // branch offset
+  double body_amplitude = 0.015;   // peak of the BODY bump
   // Cursor colour by distance d to the closest path: green if d < green_below, orange if
   // green_below ≤ d < red_above, red if d ≥ red_above. The paper says green < 5 mm,
   // orange 5-10 mm, red > 15 mm and leaves 10-15 mm open; by default we close the gap
   // as red from 10 mm.
-  double green_below = 0.005;      // m, > 0
-  double red_above = 0.010;        // m, ≥ green_below
-  std::array<double, 3> decision_weights = {1.0, 1.0, 1.0};  // SAME, ONE, OPPO; ≥ 0, Σ > 0
+  double green_below = 0.005;
+  double red_above = 0.010;
+  std::array<double, 3> decision_weights = {1.0, 1.0, 1.0};  // SAME, ONE, OPPO
   DecisionScheme decision_scheme = DecisionScheme::kBalanced;
 
   double choice_duration() const {
@@ -100,9 +101,33 @@ struct TaskParams {
   double body_duration() const {
     return (trial_duration - choices_per_trial * choice_duration()) / (choices_per_trial + 1);
   }
-  // Throws std::invalid_argument naming "task.<field>" and the bad value.
+  // The ranges of visit_fields, then the rules across fields; throws sim::ParamError
+  // naming "task.<field>".
   void validate() const;
 };
+
+template <sim::params_of<TaskParams> P, class V>
+void visit_fields(P& p, V&& v) {
+  using sim::Range;
+  v("scroll_speed", {"m/s", Range::closed(0.001, 1.0), "ours (task.h)"}, p.scroll_speed);
+  v("trial_duration", {"s", Range::left_open(0.0, 3600.0), "paper: 120 s trials"}, p.trial_duration);
+  v("choices_per_trial", {"", Range::closed(0, 1000), "paper: 16 choices per trial",
+                          "leaves room for the BODY parts in task.trial_duration"},
+    p.choices_per_trial);
+  v("choice_straight", {"s", Range::at_least(0.0), "paper: a straight line lasting one second"}, p.choice_straight);
+  v("fork_transition", {"s", Range::above(0.0), "ours: branches open by 1.1-1.2 s (task.h)"}, p.fork_transition);
+  v("branch_hold", {"s", Range::at_least(0.0), "paper: 3 s of straight line"}, p.branch_hold);
+  v("merge_transition", {"s", Range::above(0.0), "ours: the paper does not give it"}, p.merge_transition);
+  v("x_max", {"m", Range::above(0.0), "paper: 80 px ≈ 25 mm"}, p.x_max);
+  v("body_amplitude", {"m", Range::at_least(0.0), "ours: the paper's BODY is \"sinusoidal\""}, p.body_amplitude);
+  v("green_below", {"m", Range::above(0.0), "paper: green < 5 mm"}, p.green_below);
+  v("red_above", {"m", Range::above(0.0), "paper: red > 15 mm; ours: red from 10 mm, closing the gap",
+                  ">= task.green_below"},
+    p.red_above);
+  v("decision_weights", {"", Range::at_least(0.0), "paper: types picked at random; equal weights ours", "of positive sum"},
+    p.decision_weights);
+  v("decision_scheme", {"", {}, "ours: each type its quota of a trial's choices"}, p.decision_scheme);
+}
 
 // One CHOICE part. Times in s since the trial start; start ≤ fork < hold_start ≤
 // merge_start < end.

@@ -1,5 +1,6 @@
 # sim: the plant. The only folder that includes <ode/ode.h>.
 add_library(dyadsim_sim
+  field.cpp
   params.cpp
   random.cpp
   ode_world.cpp

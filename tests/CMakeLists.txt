@@ -13,6 +13,7 @@ add_executable(dyadsim_tests
   task_test.cpp
   screen_test.cpp
   scenario_test.cpp
+  schema_test.cpp
   protocol_test.cpp
   trial_test.cpp
   stats_test.cpp
@@ -51,6 +52,11 @@ endforeach()
 add_test(NAME cli.errors
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TARGET_FILE:dyadsim>
                  ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli-errors)
+# docs/scenario.md is generated from the parameter declarations: fails when it is stale
+# (regenerate: dyadsim scenario --markdown > docs/scenario.md).
+add_test(NAME docs.scenario
+         COMMAND sh -c "\"$1\" scenario --markdown | diff -u \"$2\" -" sh $<TARGET_FILE:dyadsim>
+                 ${PROJECT_SOURCE_DIR}/docs/scenario.md)
 # Any analysed trial regenerated from its reproduce or batch folder (tests/cli/regenerate.py).
 if(NOT Python_EXECUTABLE)  # Debian's python3 (CMakeLists.txt), where the h5py of scripts/install-deps is
   find_program(Python_EXECUTABLE python3 REQUIRED)

@@ -213,7 +213,7 @@ TEST(PidGains, MessageGivesFieldValueAndRange) {
     g.validate("coupling.pid");
     ADD_FAILURE() << "no throw";
   } catch (const std::invalid_argument& ex) {
-    EXPECT_THAT(ex.what(), testing::HasSubstr("coupling.pid.kp = -1: must be >= 0"));
+    EXPECT_THAT(ex.what(), testing::HasSubstr("coupling.pid.kp = -1: must be in [0, inf) N/m"));
   }
 }
 

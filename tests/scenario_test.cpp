@@ -320,12 +320,12 @@ TEST(Scenario, LayersApplyInOrder) {
 TEST(Scenario, ValuesReadByKeyAndOverridesResolvedOverAScenario) {
   Scenario base;
   base.task.x_max = 0.03;
-  EXPECT_EQ(std::get<double>(scenario_value(base, "task.x_max", "get")), 0.03);
-  EXPECT_EQ(std::get<std::int64_t>(scenario_value(base, "protocol.dyads", "get")), 7);
-  EXPECT_EQ(std::get<std::uint64_t>(scenario_value(base, "seed", "get")), 1u);
-  EXPECT_EQ(std::get<bool>(scenario_value(base, "robot.force_opposing_only", "get")), true);
-  EXPECT_EQ(std::get<std::string>(scenario_value(base, "task.decision_scheme", "get")), "balanced");
-  EXPECT_THAT([&] { scenario_value(base, "robot.force_treshold_N", "get"); },
+  EXPECT_EQ(std::get<double>(get(base, "task.x_max", "get")), 0.03);
+  EXPECT_EQ(std::get<std::int64_t>(get(base, "protocol.dyads", "get")), 7);
+  EXPECT_EQ(std::get<std::uint64_t>(get(base, "seed", "get")), 1u);
+  EXPECT_EQ(std::get<bool>(get(base, "robot.force_opposing_only", "get")), true);
+  EXPECT_EQ(std::get<std::string>(get(base, "task.decision_scheme", "get")), "balanced");
+  EXPECT_THAT([&] { get(base, "robot.force_treshold_N", "get"); },
               ThrowsMessage<ScenarioError>(HasSubstr("get: unknown key 'robot.force_treshold_N' (did you mean 'robot.force_threshold_N'?)")));
   const std::vector<std::string> sets = {"protocol.dyads=3"};
   const Scenario r = resolve_scenario(base, "mine", sets);
@@ -383,8 +383,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadYaml{"QuotedNumber", "task: {x_max: '0.01'}\n", {"task.x_max: expected a number, got the string '0.01'"}},
         BadYaml{"NegativeDuration", "task: {trial_duration: -5}\n", {"task.trial_duration", "-5"}},
         BadYaml{"NaN", "task: {x_max: .nan}\n", {"task.x_max", "nan"}},
-        BadYaml{"Inf", "rig: {control_dt: .inf}\n", {"rig.control_dt = inf"}},
-        BadYaml{"InfGain", "coupling: {pid: {kp: .inf}}\n", {"coupling.pid.kp = inf"}},
+        BadYaml{"Inf", "rig: {control_dt: .inf}\n", {"rig.control_dt = .inf: must be in [1e-05, 0.01] s"}},
+        BadYaml{"InfGain", "coupling: {pid: {kp: .inf}}\n", {"coupling.pid.kp = .inf: must be in [0, inf) N/m"}},
         BadYaml{"NaNWeight", "task: {decision_weights: [1, .nan, 1]}\n", {"task.decision_weights[1]", "nan"}},
         BadYaml{"ListForMap", "rig: [1, 2]\n", {"rig: expected a map of handle, object", "got a list"}},
         BadYaml{"ScalarForMap", "task: 5\n", {"task: expected a map of scroll_speed", "got '5'"}},
@@ -392,7 +392,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadYaml{"ListForScalar", "rig: {object: {mass: [1]}}\n", {"rig.object.mass: expected a number, got a list"}},
         BadYaml{"EmptyValue", "protocol:\n  dyads:\n", {"protocol.dyads: expected an integer, got an empty value"}},
         BadYaml{"ProbabilityOutOfRange", "protocol: {order_a_probability: 1.5}\n",
-                {"protocol.order_a_probability = 1.5: must be a number in [0, 1]"}},
+                {"protocol.order_a_probability = 1.5: must be in [0, 1]"}},
         BadYaml{"NoDyads", "protocol: {dyads: 0}\n", {"protocol.dyads = 0: must be"}},
         BadYaml{"FractionalInt", "rig: {substeps: 2.5}\n", {"rig.substeps: expected an integer, got '2.5'"}},
         BadYaml{"FractionalChoices", "task: {choices_per_trial: 3.0}\n",
@@ -454,12 +454,12 @@ TEST(Scenario, BadOverridesAreRejectedNamingTheAssignment) {
 TEST(Scenario, TrialsTooLongForTheMachineAreRejected) {
   const auto resolve = [](std::vector<std::string> sets) { return error_of([&] { resolve_scenario({}, sets); }); };
   EXPECT_THAT(resolve({"task.trial_duration=1e16"}),
-              HasSubstr("--set task.trial_duration=1e16: task.trial_duration must be <= 3600 s (an hour) (got 1e+16)"));
-  EXPECT_THAT(resolve({"task.trial_duration=1e308"}), HasSubstr("(got 1e+308)"));
+              HasSubstr("--set task.trial_duration=1e16: task.trial_duration = 1e+16: must be in (0, 3600] s"));
+  EXPECT_THAT(resolve({"task.trial_duration=1e308"}), HasSubstr("task.trial_duration = 1e+308: must be"));
   EXPECT_THAT(resolve({"rig.control_dt=1e-12"}), HasSubstr("--set rig.control_dt=1e-12: rig.control_dt = 1e-12: must be in [1e-05, 0.01] s"));
   EXPECT_THAT(resolve({"rig.control_dt=1e-5"}),
               HasSubstr("--set rig.control_dt=1e-5: rig.control_dt = 1e-05: must be >= task.trial_duration / 3600000"));
-  EXPECT_THAT(resolve({"task.choices_per_trial=2000000000"}), HasSubstr("task.choices_per_trial must be an integer in [0, 1000]"));
+  EXPECT_THAT(resolve({"task.choices_per_trial=2000000000"}), HasSubstr("task.choices_per_trial = 2000000000: must be in [0, 1000]"));
   EXPECT_THAT(resolve({"rig.object.mass=1e308"}), HasSubstr("--set rig.object.mass=1e308: rig.object.mass = 1e+308: must be in"));
   EXPECT_NO_THROW(resolve_scenario({}, std::vector<std::string>{"task.trial_duration=3600"}));
 }
@@ -488,14 +488,14 @@ TEST(Scenario, EchoedValuesAreCutTo80Characters) {
 TEST(Scenario, ValidationAfterOverridesBlamesTheOverride) {
   const std::vector<std::string> bad_x = {"seed=2", "task.x_max=-1"};
   EXPECT_EQ(error_of([&] { resolve_scenario({}, bad_x); }),
-            "--set task.x_max=-1: task.x_max must be finite and > 0 (got -1)");
+            "--set task.x_max=-1: task.x_max = -1: must be in (0, inf) m");
   // The message names capstan_radius, which no --set touched: blame them all.
   const std::vector<std::string> bad_sector = {"seed=2", "rig.handle.sector_radius=0.004"};
   EXPECT_THAT(error_of([&] { resolve_scenario(kScenarioDir / "smoke.yaml", bad_sector); }),
               HasSubstr("--set seed=2 --set rig.handle.sector_radius=0.004: rig.handle.capstan_radius = 0.005"));
   const std::vector<std::string> bad_weight = {"task.decision_weights=[1,-1,1]"};
   EXPECT_THAT(error_of([&] { resolve_scenario({}, bad_weight); }),
-              HasSubstr("--set task.decision_weights=[1,-1,1]: task.decision_weights[1] (ONE)"));
+              HasSubstr("--set task.decision_weights=[1,-1,1]: task.decision_weights[1] = -1: must be in [0, inf)"));
 }
 
 }  // namespace

@@ -414,13 +414,13 @@ TEST(TaskTest, ValidateRejectsBadValues) {
   expect_rejected(p, "task.scroll_speed", "1e-300");
   p = {};
   p.trial_duration = 0.0;
-  expect_rejected(p, "task.trial_duration", "got 0");
+  expect_rejected(p, "task.trial_duration", "= 0:");
   p = {};
   p.trial_duration = 1e16;  // ran 0 s with ok: true
-  expect_rejected(p, "task.trial_duration", "got 1e+16");
+  expect_rejected(p, "task.trial_duration", "= 1e+16:");
   p = {};
   p.choices_per_trial = 2'000'000'000;
-  expect_rejected(p, "task.choices_per_trial", "got 2e+09");
+  expect_rejected(p, "task.choices_per_trial", "= 2000000000:");
   p = {};
   p.choices_per_trial = 26;  // 26 × 4.7 s > 120 s: no room for BODY parts
   expect_rejected(p, "task.choices_per_trial", "26");
@@ -432,13 +432,13 @@ TEST(TaskTest, ValidateRejectsBadValues) {
   expect_rejected(p, "task.decision_weights[1]", "-1");
   p = {};
   p.decision_weights = {0.0, 0.0, 0.0};
-  expect_rejected(p, "task.decision_weights", "got 0");
+  expect_rejected(p, "task.decision_weights", "= 0:");
   p = {};
   p.red_above = 0.004;
   expect_rejected(p, "task.red_above", "0.004");
   p = {};
   p.fork_transition = 0.0;
-  expect_rejected(p, "task.fork_transition", "got 0");
+  expect_rejected(p, "task.fork_transition", "= 0:");
   p = {};
   p.x_max = std::numeric_limits<double>::infinity();
   expect_rejected(p, "task.x_max", "inf");
