@@ -6,8 +6,6 @@
 #include <string>
 
 #include "analysis/stats.h"
-#include "scenarios/agent_factory.h"
-#include "scenarios/protocol.h"
 
 namespace dyadsim::analysis {
 
@@ -28,7 +26,6 @@ double min_jerk_time_fraction(double frac) {
 // 1) to the validated maximum, 12 halvings on a log scale (within 0.2 % of the stiffness).
 constexpr double kBodyStiffnessMin = 1.0, kBodyStiffnessMax = 5000.0;  // N/m
 constexpr int kBodySearchSteps = 12;
-constexpr double kBodyProbeDuration = 30.0;  // s, a robot-alone BODY run
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -38,13 +35,13 @@ double median(std::vector<double> v) {
 
 // The BODY error falls as the stiffness rises: bisection on log(k) for the stiffness at
 // which the robot alone matches `target` (m), clamped to the search range.
-double fit_body_stiffness(const scenarios::Scenario& sc, double target, int replication) {
-  if (robot_body_rms(sc, kBodyStiffnessMax, replication) >= target) return kBodyStiffnessMax;
-  if (robot_body_rms(sc, kBodyStiffnessMin, replication) <= target) return kBodyStiffnessMin;
+double fit_body_stiffness(const BodyProbe& robot_body_rms, double target) {
+  if (robot_body_rms(kBodyStiffnessMax) >= target) return kBodyStiffnessMax;
+  if (robot_body_rms(kBodyStiffnessMin) <= target) return kBodyStiffnessMin;
   double lo = std::log(kBodyStiffnessMin), hi = std::log(kBodyStiffnessMax);
   for (int i = 0; i < kBodySearchSteps; ++i) {
     const double mid = 0.5 * (lo + hi);
-    (robot_body_rms(sc, std::exp(mid), replication) > target ? lo : hi) = mid;
+    (robot_body_rms(std::exp(mid)) > target ? lo : hi) = mid;
   }
   return std::exp(0.5 * (lo + hi));
 }
@@ -52,7 +49,7 @@ double fit_body_stiffness(const scenarios::Scenario& sc, double target, int repl
 }  // namespace
 
 RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<double>& alone_body_rms,
-                   const scenarios::Scenario& sc, int replication) {
+                   const scenarios::Scenario& sc, const BodyProbe& robot_body_rms) {
   const double u_start = min_jerk_time_fraction(sc.analysis.initiative_fraction);
   const double u_done = min_jerk_time_fraction(sc.analysis.completion_fraction);
   const double x_done = sc.analysis.completion_fraction * sc.task.x_max;
@@ -91,8 +88,8 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
   f.body_stiffness_N_m = sc.robot.body_stiffness_N_m;
   if (!alone_body_rms.empty()) {
     f.alone_body_rms_m = summarize(alone_body_rms).mean;
-    f.body_stiffness_N_m = fit_body_stiffness(sc, f.alone_body_rms_m, replication);
-    f.body_rms_m = robot_body_rms(sc, f.body_stiffness_N_m, replication);
+    f.body_stiffness_N_m = fit_body_stiffness(robot_body_rms, f.alone_body_rms_m);
+    f.body_rms_m = robot_body_rms(f.body_stiffness_N_m);
   }
   return f;
 }
@@ -111,21 +108,6 @@ std::vector<double> body_tracking_rms(const scenarios::TrialLog& log) {
     if (n > 0) out.push_back(std::sqrt(sum / static_cast<double>(n)));
   }
   return out;
-}
-
-double robot_body_rms(const scenarios::Scenario& sc, double body_stiffness_N_m, int replication) {
-  scenarios::Scenario probe = sc;
-  probe.task.choices_per_trial = 0;
-  probe.task.trial_duration = kBodyProbeDuration;
-  probe.robot.body_stiffness_N_m = body_stiffness_N_m;
-  scenarios::TrialSpec spec = scenarios::single_trial(sc.seed, controllers::Condition::kRobotAlone);
-  spec.replication = replication;
-  const scenarios::TrialLog log =
-      scenarios::run_trial(probe, spec, scenarios::make_agents(probe, scenarios::AgentKind::kModel), {.keep_samples = true});
-  if (!log.ok())
-    throw std::invalid_argument("robot fit: the robot alone diverged tracking BODY at robot.body_stiffness_N_m = " +
-                                std::to_string(body_stiffness_N_m) + " (" + log.diagnostics.what + ")");
-  return body_tracking_rms(log).at(0);
 }
 
 }  // namespace dyadsim::analysis

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string_view>
 #include <vector>
 
@@ -22,7 +23,7 @@ namespace dyadsim::analysis {
 //    (the crossing of X_TH); the robot's trajectory starts at a draw from them;
 //  - BODY stiffness: the one at which the robot alone tracks BODY with the error of the
 //    humans alone (the paper's "not too perfect to be human"), searched by bisection on
-//    short robot-alone BODY runs of this replication (robot_body_rms);
+//    short robot-alone BODY runs of this replication (experiment/robot_probe.h);
 //  - CHOICE stiffness: the humans' (the population's mean finger stiffness). The paper's
 //    robot is "designed to model human"; an impedance stiffer than its partner's would hold
 //    an initiating human back until it gives up, one softer would be dragged around.
@@ -37,17 +38,17 @@ struct RobotFit {
   double body_rms_m = 0.0;           // the robot's, at the fitted stiffness
   double body_stiffness_N_m = 0.0;
 };
+// The robot alone's BODY error (m) at a BODY stiffness (N/m), run by experiment/robot_probe.h:
+// the analysis runs no trial.
+using BodyProbe = std::function<double(double body_stiffness_N_m)>;
 // `alone_body_rms`: Experiment::alone_body_rms of the human phase (empty: the BODY
-// stiffness is kept).
+// stiffness is kept, and `robot_body_rms` is not called).
 RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<double>& alone_body_rms,
-                   const scenarios::Scenario& sc, int replication);
+                   const scenarios::Scenario& sc, const BodyProbe& robot_body_rms);
 
 // The BODY tracking error (RMS of cursor − path centre over the BODY rows after the first
 // second, m) of each unit of a trial, in unit order.
 std::vector<double> body_tracking_rms(const scenarios::TrialLog& log);
-// The robot alone's BODY error at a BODY stiffness (N/m): a 30 s ROBOT_ALONE run without
-// choices, of this replication. Throws if it diverges.
-double robot_body_rms(const scenarios::Scenario& sc, double body_stiffness_N_m, int replication);
 // The robot.* keys the fit sets: a sweep over one of them would be overwritten in every cell.
 inline constexpr std::array<std::string_view, 5> kRobotFittedKeys = {"robot.start_time_mean_s", "robot.start_time_sd_s",
                                                               "robot.movement_time_s", "robot.choice_stiffness_N_m",

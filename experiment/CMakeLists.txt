@@ -6,6 +6,7 @@ add_library(dyadsim_experiment
   batch.cpp
   calibrate.cpp
   sweep.cpp
+  robot_probe.cpp
 )
 find_package(yaml-cpp REQUIRED)
 target_link_libraries(dyadsim_experiment PUBLIC dyadsim_analysis PRIVATE yaml-cpp)

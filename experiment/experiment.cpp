@@ -7,6 +7,7 @@
 
 #include "analysis/extract.h"
 #include "analysis/stats.h"
+#include "experiment/robot_probe.h"
 #include "scenarios/agent_factory.h"
 #include "scenarios/run_trials.h"
 #include "scenarios/protocol.h"
@@ -78,7 +79,8 @@ Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, in
   const RunOptions& o = phase.options;
   if (o.fit_robot) {
     try {
-      r.fit = analysis::fit_robot(phase.experiment.records, phase.experiment.alone_body_rms, sc, o.replication);
+      r.fit = analysis::fit_robot(phase.experiment.records, phase.experiment.alone_body_rms, sc,
+                                  body_probe(sc, o.replication));
     } catch (const std::invalid_argument& e) {
       if (phase.experiment.diverged.empty()) throw;
       throw DivergedError(describe_diverged(phase.experiment.diverged) + "; so the robot could not be fitted (" +

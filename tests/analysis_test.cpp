@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "experiment/experiment.h"
+#include "experiment/robot_probe.h"
 #include "analysis/extract.h"
 #include "analysis/predictors.h"
 #include "analysis/report.h"
@@ -144,7 +145,7 @@ TEST(RobotFit, MovementTimeAndStartTimeOfMinimumJerkLeadersAreRecovered) {
   std::vector<ChoiceRecord> records;
   for (double onset : {0.6, 0.7, 0.8}) records.push_back(min_jerk_leader(onset, 0.5));
   records.push_back(min_jerk_leader(0.7, 1.5));
-  const RobotFit f = fit_robot(records, {}, sc, 0);
+  const RobotFit f = fit_robot(records, {}, sc, {});
   EXPECT_EQ(f.n, 4);
   EXPECT_EQ(f.reaches, 4);
   // One tick of quantization at each threshold, over u(90 %) − u(30 %) ≈ 0.3 of the reach.
@@ -156,18 +157,19 @@ TEST(RobotFit, MovementTimeAndStartTimeOfMinimumJerkLeadersAreRecovered) {
   EXPECT_DOUBLE_EQ(f.start_time_sd_s, f.leader_sd_s);
   // An uninformed leader is not a sample of the informed start.
   records[0].told = {0, 0};
-  EXPECT_EQ(fit_robot(records, {}, sc, 0).n, 3);
+  EXPECT_EQ(fit_robot(records, {}, sc, {}).n, 3);
 }
 
 TEST(RobotFit, BodyStiffnessGivesTheRobotAloneTheHumansBodyError) {
   // The robot's BODY error falls as its stiffness rises (an impedance tracking the path
   // ahead), and the fit finds the stiffness at which it equals a given human error.
   const scenarios::Scenario sc = test::short_scenario();
-  const double soft = robot_body_rms(sc, 3.0, 0), mid = robot_body_rms(sc, 30.0, 0), stiff = robot_body_rms(sc, 300.0, 0);
+  const analysis::BodyProbe probe = experiment::body_probe(sc, 0);
+  const double soft = probe(3.0), mid = probe(30.0), stiff = probe(300.0);
   EXPECT_GT(soft, mid);
   EXPECT_GT(mid, stiff);
   const double target = 0.5 * (soft + mid);  // m
-  const RobotFit f = fit_robot({min_jerk_leader(0.7, 0.5), min_jerk_leader(0.8, 0.5)}, {target}, sc, 0);
+  const RobotFit f = fit_robot({min_jerk_leader(0.7, 0.5), min_jerk_leader(0.8, 0.5)}, {target}, sc, probe);
   EXPECT_GT(f.body_stiffness_N_m, 3.0);
   EXPECT_LT(f.body_stiffness_N_m, 30.0);
   // 12 halvings of log(5000): the stiffness within 0.2 %, its error within 1 % of the target.
