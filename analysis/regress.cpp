@@ -36,7 +36,7 @@ std::vector<double> finite(const std::vector<json>& v) {
   return x;
 }
 
-std::string spread(const Summary& s) {
+std::string spread(const SampleStats& s) {
   std::ostringstream o;
   o.precision(6);
   o << s.mean << " ± " << (s.n > 1 ? s.sd : 0.0) << " (n " << s.n << ")";
@@ -129,7 +129,7 @@ Comparison compare_tolerance(const FigureTable& old, const FigureTable& now, dou
     if (missing_side(k, now, Absent::kInNew, c)) continue;
     ++c.figures;
     const std::vector<double> a = finite(v), b = finite(now.at(k));
-    const Summary sa = summarize(a), sb = summarize(b);
+    const SampleStats sa = summarize(a), sb = summarize(b);
     if (a.empty() || b.empty()) {  // never finite on one side: finite on the other is a change
       if (!a.empty() || !b.empty()) c.changes.push_back({k, spread(sa), spread(sb)});
       continue;

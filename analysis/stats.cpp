@@ -24,8 +24,8 @@ constexpr double kBinomialRelErr = 1 + 1e-7;
 // Mean and sample SD of the finite values among value(0) … value(size − 1). The value
 // is a callable so the paired test can summarise a[i] − b[i] without storing it.
 template <typename ValueAt>
-Summary moments(std::size_t size, ValueAt value) {
-  Summary s;
+SampleStats moments(std::size_t size, ValueAt value) {
+  SampleStats s;
   double sum = 0.0;
   std::size_t n = 0;
   for (std::size_t i = 0; i < size; ++i) {
@@ -52,7 +52,7 @@ Summary moments(std::size_t size, ValueAt value) {
   return s;
 }
 
-Summary moments(std::span<const double> x) {
+SampleStats moments(std::span<const double> x) {
   return moments(x.size(), [x](std::size_t i) { return x[i]; });
 }
 
@@ -79,11 +79,11 @@ std::string binomial_argument_error(int successes, int trials, double p0) {
 
 }  // namespace
 
-Summary summarize(std::span<const double> x) { return moments(x); }
+SampleStats summarize(std::span<const double> x) { return moments(x); }
 
 TTest student_t_test(std::span<const double> a, std::span<const double> b) {
-  const Summary sa = moments(a);
-  const Summary sb = moments(b);
+  const SampleStats sa = moments(a);
+  const SampleStats sb = moments(b);
   if (sa.n < 2 || sb.n < 2) return {};
   const double na = sa.n;
   const double nb = sb.n;
@@ -94,8 +94,8 @@ TTest student_t_test(std::span<const double> a, std::span<const double> b) {
 }
 
 TTest welch_t_test(std::span<const double> a, std::span<const double> b) {
-  const Summary sa = moments(a);
-  const Summary sb = moments(b);
+  const SampleStats sa = moments(a);
+  const SampleStats sb = moments(b);
   if (sa.n < 2 || sb.n < 2) return {};
   const double na = sa.n;
   const double nb = sb.n;
@@ -116,14 +116,14 @@ TTest paired_t_test(std::span<const double> a, std::span<const double> b) {
   }
   // A NaN or infinite value on either side makes the difference non-finite, so
   // moments() drops the pair.
-  const Summary d = moments(a.size(), [a, b](std::size_t i) { return a[i] - b[i]; });
+  const SampleStats d = moments(a.size(), [a, b](std::size_t i) { return a[i] - b[i]; });
   if (d.n < 2) return {};
   const double n = d.n;
   return t_test(d.mean, d.sd / std::sqrt(n), std::abs(d.mean), n - 1.0);
 }
 
 TTest one_sample_t_test(std::span<const double> x, double mu) {
-  const Summary s = moments(x);
+  const SampleStats s = moments(x);
   if (s.n < 2) return {};
   const double n = s.n;
   return t_test(s.mean - mu, s.sd / std::sqrt(n), std::abs(s.mean), n - 1.0);

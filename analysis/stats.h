@@ -24,8 +24,9 @@
 
 namespace dyadsim::analysis {
 
-// Mean and sample standard deviation of the finite values of a sample.
-struct Summary {
+// Mean and sample standard deviation of the finite values of a sample (not summary.json:
+// that is RunSummary, analysis/summary.h).
+struct SampleStats {
   double mean = std::numeric_limits<double>::quiet_NaN();  // NaN when n = 0
   double sd = std::numeric_limits<double>::quiet_NaN();    // (n − 1) denominator; NaN when n < 2
   int n = 0;                                                // finite values counted
@@ -33,7 +34,10 @@ struct Summary {
 
 // Skips non-finite entries. Two passes (mean, then squared deviations): no cancellation
 // from a running sum of squares.
-Summary summarize(std::span<const double> x);
+SampleStats summarize(std::span<const double> x);
+// The old name, kept only for report.cpp, plots.cpp and robot_fit.cpp, whose owners are
+// changing them now (issues 18, 14): drop it once they say SampleStats.
+using Summary = SampleStats;
 
 // A t statistic, its degrees of freedom and the two-sided p-value; all NaN when the test
 // is undefined (see above).

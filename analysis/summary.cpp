@@ -73,13 +73,13 @@ TestResult two_sample(std::string id, const std::string& a, const std::string& b
                       std::span<const double> y) {
   const TTest s = student_t_test(x, y);
   const TTest w = welch_t_test(x, y);
-  const Summary sx = summarize(x), sy = summarize(y);
+  const SampleStats sx = summarize(x), sy = summarize(y);
   return {std::move(id), a, b, sx.mean, sy.mean, sx.n, sy.n, s.t, s.df, s.p, w.p, significance_marks(s.p)};
 }
 
 }  // namespace
 
-const Summary& ConditionPerformance::of(DecisionType t) const {
+const SampleStats& ConditionPerformance::of(DecisionType t) const {
   switch (t) {
     case DecisionType::kOne: return one;
     case DecisionType::kOppo: return oppo;
@@ -165,7 +165,7 @@ Analysis analyse(std::vector<ChoiceRecord>& records, const scenarios::Scenario& 
   // Performance by condition × decision type.
   for (Condition c : kConditions) {
     ConditionPerformance& p = j.performance.at(static_cast<size_t>(c));
-    Summary* by_type[] = {&p.same, &p.one, &p.oppo};  // kTypes order
+    SampleStats* by_type[] = {&p.same, &p.one, &p.oppo};  // kTypes order
     for (size_t k = 0; k < kTypes.size(); ++k) *by_type[k] = summarize(performance_of(analysed, c, &kTypes[k]));
     p.all = summarize(performance_of(analysed, c, nullptr));
   }
@@ -190,7 +190,7 @@ Analysis analyse(std::vector<ChoiceRecord>& records, const scenarios::Scenario& 
       }
     // Leader and follower of the same choice are a pair: a paired Student's t-test (the
     // two-sample Welch test is reported beside it).
-    const Summary l = summarize(lead), f = summarize(follow);
+    const SampleStats l = summarize(lead), f = summarize(follow);
     const TTest t = paired_t_test(lead, follow);
     j.start_times[i] = {start_id(c), "leaders", "followers", l.mean, f.mean, l.n, f.n,
                         t.t, t.df, t.p, welch_t_test(lead, follow).p, ""};

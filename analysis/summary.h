@@ -45,8 +45,8 @@ struct Margin {  // s, first crossing to completion
   int n = 0;
 };
 struct ConditionPerformance {
-  Summary same, one, oppo, all;  // mean, sd, n of the performance
-  const Summary& of(scenarios::DecisionType t) const;
+  SampleStats same, one, oppo, all;  // mean, sd, n of the performance
+  const SampleStats& of(scenarios::DecisionType t) const;
 };
 // Student's two-sample test (p_welch beside it); a starting-time test is paired, with a the
 // leaders and b the followers.

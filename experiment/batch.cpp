@@ -61,7 +61,7 @@ ordered_json aggregate(const std::vector<ReplicationResult>& reps) {
   ordered_json figures = ordered_json::object();
   for (const std::string& k : order) {
     const std::vector<double>& v = values[k];
-    const analysis::Summary s = analysis::summarize(v);
+    const analysis::SampleStats s = analysis::summarize(v);
     double lo = v.front(), hi = v.front();
     for (double x : v) lo = std::min(lo, x), hi = std::max(hi, x);
     figures[k] = {{"mean", number(s.mean)}, {"sd", number(s.sd)}, {"min", lo}, {"max", hi}, {"n", s.n}};

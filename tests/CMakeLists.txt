@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-# One test file per source file; all in one executable to keep link time low.
+# Tests grouped by subject (mostly one file per source file); all in one executable to keep link time low.
 add_executable(dyadsim_tests
   random_test.cpp
   params_test.cpp

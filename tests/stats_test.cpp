@@ -54,16 +54,16 @@ void ExpectUndefined(const TTest& r) {
 TEST(Summarize, MeanAndSampleSdOfKnownData) {
   // Sum 40 over 8 values; squared deviations 9+1+1+1+0+0+4+16 = 32, over n − 1 = 7.
   const std::vector<double> x{2, 4, 4, 4, 5, 5, 7, 9};
-  const Summary s = summarize(x);
+  const SampleStats s = summarize(x);
   EXPECT_EQ(s.n, 8);
   EXPECT_NEAR(s.mean, 5.0, kExactTol);
   EXPECT_NEAR(s.sd, std::sqrt(32.0 / 7.0), kExactTol);
 
   // R: mean(sleep$extra[1:10]) = 0.75, sd = 1.789010; group 2: 2.33, 2.002249.
-  const Summary g1 = summarize(kSleep1);
+  const SampleStats g1 = summarize(kSleep1);
   EXPECT_NEAR(g1.mean, 0.75, kExactTol);
   EXPECT_TRUE(MatchesPrinted(g1.sd, 1.789010, 7));
-  const Summary g2 = summarize(kSleep2);
+  const SampleStats g2 = summarize(kSleep2);
   EXPECT_NEAR(g2.mean, 2.33, kExactTol);
   EXPECT_TRUE(MatchesPrinted(g2.sd, 2.002249, 7));
 }
@@ -71,8 +71,8 @@ TEST(Summarize, MeanAndSampleSdOfKnownData) {
 TEST(Summarize, SkipsNonFiniteValues) {
   const std::vector<double> clean{2, 4, 4, 4, 5, 5, 7, 9};
   const std::vector<double> dirty{kNaN, 2, 4, kInf, 4, 4, kNaN, 5, 5, -kInf, 7, 9, kNaN};
-  const Summary a = summarize(clean);
-  const Summary b = summarize(dirty);
+  const SampleStats a = summarize(clean);
+  const SampleStats b = summarize(dirty);
   EXPECT_EQ(b.n, 8);
   // Same values in the same order: bitwise the same result.
   EXPECT_EQ(a.mean, b.mean);
@@ -80,19 +80,19 @@ TEST(Summarize, SkipsNonFiniteValues) {
 }
 
 TEST(Summarize, DegenerateSamplesGiveNaN) {
-  const Summary empty = summarize({});
+  const SampleStats empty = summarize({});
   EXPECT_EQ(empty.n, 0);
   EXPECT_TRUE(std::isnan(empty.mean));
   EXPECT_TRUE(std::isnan(empty.sd));
 
   const std::vector<double> only_nan{kNaN, kNaN};
-  const Summary none = summarize(only_nan);
+  const SampleStats none = summarize(only_nan);
   EXPECT_EQ(none.n, 0);
   EXPECT_TRUE(std::isnan(none.mean));
   EXPECT_TRUE(std::isnan(none.sd));
 
   const std::vector<double> single{kNaN, 3.5};
-  const Summary one = summarize(single);
+  const SampleStats one = summarize(single);
   EXPECT_EQ(one.n, 1);
   EXPECT_EQ(one.mean, 3.5);
   EXPECT_TRUE(std::isnan(one.sd));
