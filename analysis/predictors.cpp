@@ -59,6 +59,18 @@ std::string_view to_string(Predictor p) {
   return "?";
 }
 
+std::string_view unit_suffix(Predictor p) {
+  switch (p) {
+    case Predictor::kXT:
+    case Predictor::kXM: return "m";
+    case Predictor::kVT:
+    case Predictor::kVM: return "m_s";
+    case Predictor::kFM: return "N";
+    case Predictor::kSRMS: return "m2";
+  }
+  return "?";
+}
+
 bool uses_t_start(Predictor p) { return p != Predictor::kXT && p != Predictor::kVT; }
 
 double predictor_value(const ChoiceRecord& r, Predictor p, double t_start, double t_stop) {

@@ -22,6 +22,8 @@ enum class Predictor { kXT, kXM, kVT, kVM, kFM, kSRMS };
 inline constexpr std::array<Predictor, 6> kAllPredictors = {Predictor::kXT, Predictor::kXM, Predictor::kVT,
                                                             Predictor::kVM, Predictor::kFM, Predictor::kSRMS};
 std::string_view to_string(Predictor p);
+// Its value's SI unit as a column-name suffix (docs/data.md): "m", "m_s", "N", "m2".
+std::string_view unit_suffix(Predictor p);
 // XT and VT read only t_stop.
 bool uses_t_start(Predictor p);
 

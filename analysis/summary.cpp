@@ -219,11 +219,12 @@ scenarios::Table choices_table(const std::vector<ChoiceRecord>& records, const A
   const std::vector<ChoiceRecord>& c = records;
   scenarios::Table t;
   t.rows = c.size();
-  auto integer = [&](const char* name, auto get) {
-    t.add_integer(name, [&c, get](std::size_t r) { return static_cast<std::int64_t>(get(c[r])); });
+  // `missing`: the code that means "no value", written as NA (docs/data.md).
+  auto integer = [&](const char* name, auto get, std::optional<std::int64_t> missing = std::nullopt) {
+    t.add_integer(name, [&c, get](std::size_t r) { return static_cast<std::int64_t>(get(c[r])); }, missing);
   };
   auto real = [&](const char* name, auto get) { t.add_real(name, [&c, get](std::size_t r) { return get(c[r]); }); };
-  integer("experiment", [](const ChoiceRecord& r) { return r.replication; });
+  integer("replication", [](const ChoiceRecord& r) { return r.replication; });
   integer("dyad", [](const ChoiceRecord& r) { return r.dyad; });
   t.add_text("trial", [&c](std::size_t r) -> std::string_view { return c[r].trial; });
   integer("session_index", [](const ChoiceRecord& r) { return r.session_index; });
@@ -234,8 +235,8 @@ scenarios::Table choices_table(const std::vector<ChoiceRecord>& records, const A
   t.add_text("decision_type", [&c](std::size_t r) { return scenarios::to_string(c[r].decision_type); });
   integer("told_0", [](const ChoiceRecord& r) { return r.told[0]; });
   integer("told_1", [](const ChoiceRecord& r) { return r.told[1]; });
-  t.add_text("role_1", [&c](std::size_t r) -> std::string_view {
-    return c[r].partners < 2 ? "none" : c[r].role[1] == controllers::Role::kRobot ? "robot" : "human";
+  t.add_text("role_1", [&c](std::size_t r) -> std::string_view {  // empty (NA): the unit has one partner
+    return c[r].partners < 2 ? "" : c[r].role[1] == controllers::Role::kRobot ? "robot" : "human";
   });
   integer("chosen", [](const ChoiceRecord& r) { return r.chosen; });
   real("rms_m", [](const ChoiceRecord& r) { return r.rms; });
@@ -243,11 +244,11 @@ scenarios::Table choices_table(const std::vector<ChoiceRecord>& records, const A
   real("start_time_0_s", [](const ChoiceRecord& r) { return r.start_time[0]; });
   real("start_time_1_s", [](const ChoiceRecord& r) { return r.start_time[1]; });
   real("first_crossing_time_s", [](const ChoiceRecord& r) { return r.first_crossing_time; });
-  integer("first_crossing_side", [](const ChoiceRecord& r) { return r.first_crossing_side; });
+  integer("first_crossing_side", [](const ChoiceRecord& r) { return r.first_crossing_side; }, 0);  // 0: no crossing
   real("completion_time_s", [](const ChoiceRecord& r) { return r.completion_time; });
-  integer("leader", [](const ChoiceRecord& r) { return r.leader; });
+  integer("leader", [](const ChoiceRecord& r) { return r.leader; }, -1);
   for (const PredictorFit& f : a.predictors)
-    t.add_real(std::string(to_string(f.predictor)),
+    t.add_real(std::string(to_string(f.predictor)) + "_" + std::string(unit_suffix(f.predictor)),
                [&c, f](std::size_t r) { return predictor_value(c[r], f.predictor, f.t_start, f.t_stop); });
   return t;
 }

@@ -55,7 +55,7 @@ experiment::Reproduction reproduce_replication(const scenarios::Scenario& sc, co
 // The names a batch folder holds; anything else means it is not one.
 bool batch_entry(const std::string& name) {
   static const std::regex pattern(
-      R"((scenario\.resolved\.yaml|batch\.json|shard\.json|batch\.lock|aggregate\.json|aggregate\.md)(\.partial)?|rep_\d{4,}(\.partial.*)?)");
+      R"((scenario\.resolved\.yaml|batch\.json|shard\.json|batch\.lock|aggregate\.json|aggregate\.md|replications\.csv)(\.partial)?|rep_\d{4,}(\.partial.*)?)");
   return std::regex_match(name, pattern);
 }
 
@@ -167,6 +167,7 @@ void prepare_batch_dir(const std::filesystem::path& dir, const scenarios::Scenar
   if (had != spec.replications) {  // an extended batch: the old aggregate no longer describes it
     std::filesystem::remove(dir / "aggregate.md");
     std::filesystem::remove(dir / "aggregate.json");
+    std::filesystem::remove(dir / "replications.csv");
   }
   write_resolved_scenario(sc, dir);
   write_file_atomic(dir / "batch.json", [&](std::ostream& os) { os << batch_manifest(spec).dump(2) << '\n'; });
@@ -218,6 +219,7 @@ void write_batch_aggregate(const std::filesystem::path& dir, const std::vector<e
   fault_point("batch", "aggregate");
   write_file_atomic(dir / "aggregate.json", [&](std::ostream& os) { os << agg.dump(2) << '\n'; });
   write_file_atomic(dir / "aggregate.md", [&](std::ostream& os) { experiment::write_aggregate_md(agg, os); });
+  write_file_atomic(dir / "replications.csv", [&](std::ostream& os) { experiment::write_replications_csv(reps, os); });
   experiment::write_aggregate_md(agg, std::cout);
 }
 

@@ -7,6 +7,7 @@
 //   DIR/shard.json               only in a shard's folder: {"index": i, "of": N}
 //   DIR/rep_NNNN/                summary.json and choices.csv of replication NNNN
 //   DIR/aggregate.json, .md      the aggregate (not written by a shard)
+//   DIR/replications.csv         every replication's figures and findings, one per row
 #pragma once
 
 #include <filesystem>

@@ -7,6 +7,7 @@
 #include "apps/commands.h"
 #include "apps/output_set.h"
 #include "apps/scenario_options.h"
+#include "scenarios/table.h"
 
 namespace dyadsim::apps {
 
@@ -43,8 +44,9 @@ void add_calibrate_command(CLI::App& app) {
     const auto log_path = out / "calibration.csv";
     std::ofstream log(log_path, std::ios::trunc);
     log << "evaluation,accepted,loss";
-    for (const auto& p : spec.parameters) log << ',' << p.key;
-    for (const auto& t : spec.targets) log << ",sim:" << t.figure();
+    // Plain identifiers (docs/data.md): "humans.start_mean.mean" -> humans_start_mean_mean.
+    for (const auto& p : spec.parameters) log << ',' << scenarios::column_id(p.key);
+    for (const auto& t : spec.targets) log << ',' << scenarios::column_id("sim_" + t.figure());
     log << '\n';
     auto num = [&](double v) {
       char buf[32];

@@ -1,11 +1,13 @@
 #include "experiment/batch.h"
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <ostream>
 
 #include "analysis/stats.h"
 #include "analysis/summary_json.h"
+#include "scenarios/table.h"
 
 namespace dyadsim::experiment {
 
@@ -13,14 +15,18 @@ namespace {
 
 using nlohmann::ordered_json;
 
-// Every numeric leaf of j, by JSON pointer, in document order.
-void leaves(const ordered_json& j, const std::string& at, std::vector<std::pair<std::string, double>>& out) {
+// Every numeric leaf of j, by JSON pointer, in document order; with `nulls`, a null leaf
+// (an undefined figure) too, as NaN.
+void leaves(const ordered_json& j, const std::string& at, std::vector<std::pair<std::string, double>>& out,
+            bool nulls = false) {
   if (j.is_number()) {
     out.emplace_back(at, j.get<double>());
+  } else if (j.is_null() && nulls) {
+    out.emplace_back(at, NAN);
   } else if (j.is_object()) {
-    for (const auto& [k, v] : j.items()) leaves(v, at + "/" + k, out);
+    for (const auto& [k, v] : j.items()) leaves(v, at + "/" + k, out, nulls);
   } else if (j.is_array()) {
-    for (size_t i = 0; i < j.size(); ++i) leaves(j[i], at + "/" + std::to_string(i), out);
+    for (size_t i = 0; i < j.size(); ++i) leaves(j[i], at + "/" + std::to_string(i), out, nulls);
   }
 }
 
@@ -76,6 +82,31 @@ ordered_json aggregate(const std::vector<ReplicationResult>& reps) {
   }
   a["findings"] = findings;
   return a;
+}
+
+void write_replications_csv(const std::vector<ReplicationResult>& reps, std::ostream& os) {
+  struct Row {
+    int replication;
+    std::string_view kind;
+    std::string id;
+    double value;
+  };
+  std::vector<Row> rows;
+  for (size_t i = 0; i < reps.size(); ++i) {
+    const ReplicationResult& r = reps[i];
+    const int rep = r.summary.run ? r.summary.run->replication : static_cast<int>(i);
+    std::vector<std::pair<std::string, double>> l;
+    leaves(analysis::to_json(r.summary), "", l, true);
+    for (auto& [k, v] : l) rows.push_back({rep, "figure", std::move(k), v});
+    for (const analysis::FindingCheck& f : r.findings) rows.push_back({rep, "finding", f.id, f.reproduced ? 1.0 : 0.0});
+  }
+  scenarios::Table t;
+  t.rows = rows.size();
+  t.add_integer("replication", [&](size_t i) { return rows[i].replication; });
+  t.add_text("kind", [&](size_t i) { return rows[i].kind; });
+  t.add_text("id", [&](size_t i) -> std::string_view { return rows[i].id; });
+  t.add_real("value", [&](size_t i) { return rows[i].value; });
+  scenarios::write_csv(t, os);
 }
 
 void write_aggregate_md(const ordered_json& a, std::ostream& os) {

@@ -25,6 +25,10 @@ struct ReplicationResult {
 std::vector<double> power(const std::vector<ReplicationResult>& reps);
 
 nlohmann::ordered_json aggregate(const std::vector<ReplicationResult>& reps);
+// replications.csv, tidy: one row per replication and figure (kind `figure`, id its JSON
+// pointer in summary.json, value NA when undefined) or finding (kind `finding`, id the
+// finding's, value 1 if that replication reproduces it, else 0), in replication order.
+void write_replications_csv(const std::vector<ReplicationResult>& reps, std::ostream& os);
 void write_aggregate_md(const nlohmann::ordered_json& aggregate, std::ostream& os);
 
 }  // namespace dyadsim::experiment

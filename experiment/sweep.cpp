@@ -11,6 +11,7 @@
 #include "analysis/robot_fit.h"
 #include "analysis/stats.h"
 #include "experiment/experiment.h"
+#include "scenarios/table.h"
 #include "sim/parallel.h"
 
 namespace dyadsim::experiment {
@@ -147,10 +148,11 @@ BestCells best_cells(const std::vector<std::vector<ReplicationResult>>& results)
 
 std::string sweep_csv(const SweepPlan& plan, const std::vector<std::vector<ReplicationResult>>& results) {
   std::string csv;
-  for (const SweepAxis& a : plan.axes) csv += a.key + ",";
+  // Plain identifiers (docs/data.md): a key's dots and a finding id's dots and dashes become `_`.
+  for (const SweepAxis& a : plan.axes) csv += scenarios::column_id(a.key) + ",";
   csv += "hrp_same,hrp_one,hrp_oppo,human_lead_fraction,conflicts_won_by_robot_fraction";
   if (!results.empty() && !results[0].empty())
-    for (const analysis::FindingCheck& f : results[0][0].findings) csv += ",power:" + f.id;
+    for (const analysis::FindingCheck& f : results[0][0].findings) csv += "," + scenarios::column_id("power_" + f.id);
   csv += '\n';
   for (size_t c = 0; c < plan.cells.size(); ++c) {
     for (const std::string& set : plan.cells[c].sets) csv += set.substr(set.find('=') + 1) + ",";

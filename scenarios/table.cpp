@@ -12,6 +12,22 @@ double tick_time(std::int64_t tick, double dt) {
   return static_cast<double>(tick) * dt;
 }
 
+std::string column_id(std::string_view id) {
+  std::string out;
+  bool gap = false;
+  for (char ch : id) {
+    const bool word = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_';
+    if (!word) {
+      gap = true;
+      continue;
+    }
+    if (gap && !out.empty() && out.back() != '_') out += '_';
+    gap = false;
+    out += ch;
+  }
+  return out;
+}
+
 void Table::add_real(std::string name, std::function<double(std::size_t)> f) {
   columns.push_back({.name = std::move(name), .type = Column::Type::kReal, .real = std::move(f)});
 }

@@ -21,6 +21,11 @@ inline constexpr std::string_view kMissing = "NA";
 // dt divides a second (2725 ticks of 1 ms are 2.725 s, not 2.7249999999999996), else tick * dt.
 double tick_time(std::int64_t tick, double dt);
 
+// A column name made of a figure's, a finding's or a key's id: every run of characters
+// other than [A-Za-z0-9_] becomes one `_`, none leads or trails
+// ("sim:/predictors/1C/accuracy" -> "sim_predictors_1C_accuracy").
+std::string column_id(std::string_view id);
+
 struct Column {
   enum class Type { kReal, kInteger, kText };
   std::string name;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "experiment/experiment.h"
 #include "analysis/summary_json.h"
 #include "scenarios/agent_factory.h"
@@ -27,6 +29,33 @@ TEST(Batch, AggregateGivesEachFiguresDistributionAndEachFindingsFraction) {
   EXPECT_FALSE(a["figures"].contains("/first_crossing_vs_threshold/0/mean_time_s"));  // undefined in all
   EXPECT_FALSE(a["figures"].contains("/t_tests/0/id"));                               // a label
   EXPECT_DOUBLE_EQ(a["findings"][0]["fraction_reproduced"].get<double>(), 0.5);
+}
+
+TEST(Batch, ReplicationsCsvHasARowPerReplicationAndFigureOrFinding) {
+  std::vector<ReplicationResult> reps(2);
+  for (int i = 0; i < 2; ++i) {
+    reps[i].summary.rms_max_m = 0.5 + i;
+    reps[i].findings = {{"tableII.HFOP.SAME-OPPO", "S", "said", "p", "s", i == 1}};
+  }
+  reps[0].summary.run = analysis::RunInfo{.replication = 0};  // as a batch's replications have
+  reps[1].summary.run = analysis::RunInfo{.replication = 7};
+  std::ostringstream csv;
+  write_replications_csv(reps, csv);
+  const std::string s = csv.str();
+  EXPECT_TRUE(s.starts_with("replication,kind,id,value\n")) << s;
+  EXPECT_NE(s.find("\n0,figure,/rms_max_m,0.5\n"), std::string::npos) << s;
+  EXPECT_NE(s.find("\n7,figure,/rms_max_m,1.5\n"), std::string::npos) << s;  // the summary's replication
+  EXPECT_NE(s.find("\n0,figure,/predictors/1C/accuracy,NA\n"), std::string::npos) << s;  // undefined: NA
+  EXPECT_NE(s.find("\n0,finding,tableII.HFOP.SAME-OPPO,0\n"), std::string::npos) << s;
+  EXPECT_NE(s.find("\n7,finding,tableII.HFOP.SAME-OPPO,1\n"), std::string::npos) << s;
+  // Every replication has the same rows: the same figures, undefined or not.
+  const auto rows_of = [&](const std::string& rep) {
+    size_t n = 0;
+    for (size_t at = s.find("\n" + rep + ","); at != std::string::npos; at = s.find("\n" + rep + ",", at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(rows_of("0"), rows_of("7"));
+  EXPECT_GT(rows_of("0"), 20u);
 }
 
 TEST(Batch, ReplicationsDifferAndEachIsReproducible) {

@@ -11,6 +11,7 @@
 
 #include "analysis/summary.h"
 #include "controllers/probe.h"
+#include "experiment/batch.h"
 #include "scenarios/agent_factory.h"
 #include "scenarios/trial_io.h"
 #include "tests/scenario_fixture.h"
@@ -70,7 +71,7 @@ TEST(DataDoc, TrialFilesAreDocumented) {
   }
 }
 
-TEST(DataDoc, PathProbeAndChoicesAreDocumented) {
+TEST(DataDoc, PathProbeChoicesAndReplicationsAreDocumented) {
   std::ostringstream path;
   scenarios::write_path_csv(scenarios::Task::generate(scenarios::TaskParams{}, {1, 0, 0, 0, sim::StreamPurpose::kTask}),
                             0.5, path);
@@ -87,6 +88,10 @@ TEST(DataDoc, PathProbeAndChoicesAreDocumented) {
   analysis::Analysis a;
   for (analysis::Predictor p : analysis::kAllPredictors) a.predictors.push_back({.predictor = p});
   expect_documented("choices.csv", names(analysis::choices_table({}, a)));
+
+  std::ostringstream reps;
+  experiment::write_replications_csv({}, reps);
+  expect_documented("replications.csv", header(reps.str()));
 }
 
 TEST(DataDoc, AnUndocumentedColumnFails) {

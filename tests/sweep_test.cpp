@@ -96,8 +96,8 @@ TEST(Sweep, CsvHasOneRowPerCellAndAPowerColumnPerFinding) {
       {made(0.75, 0.5, 0.25, 0.5, true), made(0.75, 0.5, 0.25, 0.5, false)},
       {made(NAN, NAN, NAN, NAN, false), made(NAN, NAN, NAN, NAN, false)}};
   EXPECT_EQ(sweep_csv(p, results),
-            "robot.hold_time_s,hrp_same,hrp_one,hrp_oppo,human_lead_fraction,conflicts_won_by_robot_fraction,"
-            "power:tableI.1C.best,power:dominance.HRP.human\n"
+            "robot_hold_time_s,hrp_same,hrp_one,hrp_oppo,human_lead_fraction,conflicts_won_by_robot_fraction,"
+            "power_tableI_1C_best,power_dominance_HRP_human\n"
             "0.2,0.75,0.5,0.25,0.5,0.5,0.5,1\n"
             "0.3,NA,NA,NA,NA,NA,0,1\n");
 }

@@ -226,6 +226,15 @@ TEST(Trial, EventTimesAreTheirTicksAndJoinTheSamples) {
   for (size_t r = 0; r < log.samples.size(); ++r) ASSERT_EQ(log.samples[r].tick, static_cast<std::int64_t>(r + 1));
 }
 
+TEST(Trial, ColumnIdsArePlainIdentifiers) {
+  // sweep.csv's and calibration.csv's headers: no `.`, `:`, `/`, `-`, space, `~` or `>`.
+  EXPECT_EQ(column_id("humans.start_mean.mean"), "humans_start_mean_mean");
+  EXPECT_EQ(column_id("sim_/predictors/1C/accuracy"), "sim_predictors_1C_accuracy");
+  EXPECT_EQ(column_id("power_tableII.HFOP.SAME-OPPO"), "power_tableII_HFOP_SAME_OPPO");
+  EXPECT_EQ(column_id(" a ~ b > c: "), "a_b_c");
+  EXPECT_EQ(column_id("h0_position_m"), "h0_position_m");
+}
+
 TEST(Trial, ASampleSinkWritesTheSameFileInChunks) {
   // dyadsim trial --samples streams the samples: the file is byte for byte the one the
   // whole log writes, whatever the chunk size, and no chunk outlives its call.

@@ -27,8 +27,10 @@ def test_reproduce_is_the_command_lines(smoke_reproduction, tmp_path):
     for name, column in r.choices.items():
         if column.dtype.kind == "f":
             assert same_real(column, csv[name], na="NA"), name
-        else:
-            assert [str(v) for v in column] == csv[name], name
+        else:  # a missing value's sentinel in the array is the file's NA (docs/data.md)
+            missing = {"leader": -1, "first_crossing_side": 0, "role_1": ""}.get(name)
+            assert [("NA" if missing is not None and v == missing else str(v)) for v in column] == csv[name], name
+    assert "NA" in csv["leader"] and "-1" not in csv["leader"] and "none" not in csv["role_1"]
     assert len(r.choices["trial"]) == r.summary["choices_analysed"] + sum(
         1 for t in r.choices["training"] if t)  # every recorded choice that was simulated
 
