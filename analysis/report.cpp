@@ -25,6 +25,13 @@ std::string pct(double v) {
   return fmt(100.0 * v, "%.1f") + " %";
 }
 
+// Text as HTML: &, < and > escaped.
+std::string html(std::string_view text) {
+  std::string out;
+  for (char ch : text) out += ch == '&' ? "&amp;" : ch == '<' ? "&lt;" : ch == '>' ? "&gt;" : std::string(1, ch);
+  return out;
+}
+
 FindingCheck start(const paper::Finding& f) {
   return {std::string(f.id), std::string(f.section), std::string(f.statement), std::string(f.paper), "", false};
 }
@@ -102,7 +109,8 @@ std::vector<FindingCheck> check_findings(const RunSummary& s) {
   return out;
 }
 
-void write_report_md(const RunSummary& s, const std::vector<FindingCheck>& findings, std::ostream& os) {
+void write_report_md(const RunSummary& s, const std::vector<FindingCheck>& findings, std::ostream& os,
+                     const RunLines& run) {
   int reproduced = 0;
   for (const FindingCheck& f : findings) reproduced += f.reproduced;
   const ChoiceCountsByCondition& n = s.choices_recorded;
@@ -138,10 +146,17 @@ void write_report_md(const RunSummary& s, const std::vector<FindingCheck>& findi
        << (f.reproduced ? "yes" : "**no**") << " |\n";
   os << "\nMarks: * p < 0.05, ** p < 0.005 (Student's t-test, two-sided, equal variance; Welch's p is in "
         "summary.json).\n";
+  if (run.empty()) return;
+  os << "\n## Run\n\n| | |\n|---|---|\n";
+  for (const auto& [label, value] : run) {
+    std::string cell;  // a | would end the cell
+    for (char ch : value) cell += ch == '|' ? "\\|" : std::string(1, ch);
+    os << "| " << label << " | `" << cell << "` |\n";
+  }
 }
 
 void write_report_html(const RunSummary& s, const std::vector<FindingCheck>& findings,
-                       const std::vector<std::string>& plots, std::ostream& os) {
+                       const std::vector<std::string>& plots, std::ostream& os, const RunLines& run) {
   int reproduced = 0;
   for (const FindingCheck& f : findings) reproduced += f.reproduced;
   os << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>dyadsim reproduce</title>\n"
@@ -155,7 +170,13 @@ void write_report_html(const RunSummary& s, const std::vector<FindingCheck>& fin
        << f.simulated << "</td><td" << (f.reproduced ? ">yes" : " class=\"no\">no") << "</td></tr>\n";
   os << "</table>\n";
   for (const std::string& p : plots) os << "<p><img src=\"" << p << "\" alt=\"" << p << "\"></p>\n";
-  os << "<p>Every number comes from summary.json; every choice is a row of choices.csv.</p>\n</body></html>\n";
+  os << "<p>Every number comes from summary.json; every choice is a row of choices.csv.</p>\n";
+  if (!run.empty()) {
+    os << "<h2>Run</h2>\n<table>\n";
+    for (const auto& [label, value] : run) os << "<tr><th>" << html(label) << "</th><td><code>" << html(value) << "</code></td></tr>\n";
+    os << "</table>\n";
+  }
+  os << "</body></html>\n";
 }
 
 }  // namespace dyadsim::analysis

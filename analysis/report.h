@@ -6,6 +6,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/summary.h"
@@ -24,8 +25,13 @@ struct FindingCheck {
 // One check per paper::kFindings entry, in its order.
 std::vector<FindingCheck> check_findings(const RunSummary& summary);
 
-void write_report_md(const RunSummary& summary, const std::vector<FindingCheck>& findings, std::ostream& os);
+// What produced the run (label, value), for the reports' closing "Run" table; empty: no
+// table (the Python module's report).
+using RunLines = std::vector<std::pair<std::string, std::string>>;
+
+void write_report_md(const RunSummary& summary, const std::vector<FindingCheck>& findings, std::ostream& os,
+                     const RunLines& run = {});
 void write_report_html(const RunSummary& summary, const std::vector<FindingCheck>& findings,
-                       const std::vector<std::string>& plots, std::ostream& os);
+                       const std::vector<std::string>& plots, std::ostream& os, const RunLines& run = {});
 
 }  // namespace dyadsim::analysis

@@ -20,6 +20,7 @@
 #include "apps/atomic_file.h"
 #include "apps/json_file.h"
 #include "apps/output_set.h"
+#include "apps/provenance.h"
 #include "apps/scenario_options.h"
 #include "sim/parallel.h"
 
@@ -142,7 +143,7 @@ void prepare_batch_dir(const std::filesystem::path& dir, const scenarios::Scenar
                                 "differs): use another --out, or the scenario it was run with");
   int had = 0;
   if (const auto old = read_text(dir / "batch.json")) {
-    ordered_json was = parse_json(*old, dir / "batch.json"), now = batch_manifest(spec);
+    ordered_json was = without_provenance(parse_json(*old, dir / "batch.json")), now = batch_manifest(spec);
     had = was.value("replications", 0);
     was.erase("replications"), now.erase("replications");
     if (was != now)
@@ -170,7 +171,9 @@ void prepare_batch_dir(const std::filesystem::path& dir, const scenarios::Scenar
     std::filesystem::remove(dir / "replications.csv");
   }
   write_resolved_scenario(sc, dir);
-  write_file_atomic(dir / "batch.json", [&](std::ostream& os) { os << batch_manifest(spec).dump(2) << '\n'; });
+  ordered_json manifest = batch_manifest(spec);
+  manifest.update(provenance(sc));  // this run's; a resumed run rewrites it
+  write_file_atomic(dir / "batch.json", [&](std::ostream& os) { os << manifest.dump(2) << '\n'; });
   if (shard.of > 1)
     write_file_atomic(dir / "shard.json", [&](std::ostream& os) { os << shard_json.dump(2) << '\n'; });
 }
@@ -198,7 +201,11 @@ std::string run_replication(const std::filesystem::path& dir, const scenarios::S
   if (!run.experiment.diverged.empty())
     std::cerr << "dyadsim batch: replication " << r << ": " << experiment::describe_diverged(run.experiment.diverged)
               << " (listed in its summary.json)\n";
-  const std::string summary = analysis::to_json(run.analysis.summary).dump(2) + '\n';
+  ordered_json summary_json = analysis::to_json(run.analysis.summary);
+  // New keys only (the aggregate reads the typed summary); no command line, so that a
+  // replication's files are the same however the batch ran (batch.json names the command).
+  summary_json.update(provenance(sc, false));
+  const std::string summary = summary_json.dump(2) + '\n';
   write_file_atomic(rep / "choices.csv",
                     [&](std::ostream& os) { analysis::write_choices_csv(run.experiment.records, run.analysis, os); });
   fault_point("batch", "replication");
@@ -214,8 +221,10 @@ experiment::ReplicationResult parse_replication(const std::string& summary_text)
   return rep;
 }
 
-void write_batch_aggregate(const std::filesystem::path& dir, const std::vector<experiment::ReplicationResult>& reps) {
-  const ordered_json agg = experiment::aggregate(reps);
+void write_batch_aggregate(const std::filesystem::path& dir, const scenarios::Scenario& sc,
+                           const std::vector<experiment::ReplicationResult>& reps) {
+  ordered_json agg = experiment::aggregate(reps);
+  agg.update(provenance(sc));
   fault_point("batch", "aggregate");
   write_file_atomic(dir / "aggregate.json", [&](std::ostream& os) { os << agg.dump(2) << '\n'; });
   write_file_atomic(dir / "aggregate.md", [&](std::ostream& os) { experiment::write_aggregate_md(agg, os); });

@@ -93,7 +93,9 @@ std::string replication_summary(const scenarios::Scenario& sc, const BatchSpec& 
 experiment::ReplicationResult parse_replication(const std::string& summary_text);
 
 // Writes DIR/aggregate.json and DIR/aggregate.md, and prints the .md.
-void write_batch_aggregate(const std::filesystem::path& dir, const std::vector<experiment::ReplicationResult>& reps);
+// Each JSON carries provenance(sc) (apps/provenance.h).
+void write_batch_aggregate(const std::filesystem::path& dir, const scenarios::Scenario& sc,
+                           const std::vector<experiment::ReplicationResult>& reps);
 
 // Progress on stderr: one line rewritten in place on a terminal (done/total, rate, ETA),
 // a plain line per replication otherwise. Thread-safe.

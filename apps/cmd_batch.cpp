@@ -89,7 +89,7 @@ void run_batch(const Options& o, const MpiWorld* mpi) {
     throw experiment::DivergedError("trials diverged in " + diverged +
                                       " (recorded by a --keep-going run): rerun with --keep-going to aggregate them",
                                   {});
-  write_batch_aggregate(o.out, reps);
+  write_batch_aggregate(o.out, sc, reps);
 }
 
 }  // namespace

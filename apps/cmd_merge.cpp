@@ -7,6 +7,7 @@
 #include "apps/commands.h"
 #include "apps/json_file.h"
 #include "apps/output_set.h"
+#include "apps/provenance.h"
 
 namespace dyadsim::apps {
 
@@ -38,13 +39,17 @@ void add_merge_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "The merged batch folder")->required();
   cmd->callback([o] {
     const std::string yaml = read_or_throw(o->shards.front() / "scenario.resolved.yaml", "a batch folder");
-    const std::string batch = read_or_throw(o->shards.front() / "batch.json", "a batch folder");
+    // The shards' batch.json agree but for their own provenance (command lines differ).
+    const auto batch_of = [](const std::filesystem::path& d) {
+      return without_provenance(parse_json(read_or_throw(d / "batch.json", "a batch folder"), d / "batch.json"));
+    };
+    const nlohmann::ordered_json b = batch_of(o->shards.front());
     std::map<int, ShardDir> by_index;
     int of = 0;
     for (const auto& d : o->shards) {
       if (read_or_throw(d / "scenario.resolved.yaml", "a batch folder") != yaml)
         throw std::invalid_argument(d.string() + ": another scenario than " + o->shards.front().string() + "'s");
-      if (read_or_throw(d / "batch.json", "a batch folder") != batch)
+      if (batch_of(d) != b)
         throw std::invalid_argument(d.string() + ": batch.json differs from " + o->shards.front().string() + "'s");
       const auto s = parse_json(read_or_throw(d / "shard.json", "a shard's folder"), d / "shard.json");
       const ShardDir sd{d, {s["index"].get<int>(), s["of"].get<int>()}};
@@ -59,7 +64,6 @@ void add_merge_command(CLI::App& app) {
         throw std::invalid_argument("shard " + std::to_string(i) + "/" + std::to_string(of) + " is missing");
 
     const scenarios::Scenario sc = scenarios::load_scenario_string(yaml, (o->shards.front() / "scenario.resolved.yaml").string());
-    const auto b = parse_json(batch, o->shards.front() / "batch.json");
     const BatchSpec spec{b["replications"].get<int>(), b["agents"] == "scripted", b["robot_fit"].get<bool>()};
     // The merged folder is built aside and replaces --out whole: a failed or killed merge
     // leaves --out as it was, and a later merge keeps nothing of an earlier one.
@@ -86,7 +90,7 @@ void add_merge_command(CLI::App& app) {
                             std::filesystem::copy_options::recursive);
       reps.push_back(parse_replication(*text));
     }
-    write_batch_aggregate(merged.dir(), reps);
+    write_batch_aggregate(merged.dir(), sc, reps);
     merged.commit();
   });
 }

@@ -11,6 +11,7 @@
 #include "apps/batch_dir.h"
 #include "apps/commands.h"
 #include "apps/diverged.h"
+#include "apps/provenance.h"
 #include "apps/scenario_options.h"
 
 namespace dyadsim::apps {
@@ -101,7 +102,8 @@ void add_regress_command(CLI::App& app) {
     for (const std::string& t : texts) summaries.push_back(parse_json(t, "a replication's summary.json"));
     const analysis::FigureTable now = analysis::figure_table(summaries);
     if (o->update) {
-      const auto b = analysis::make_baseline(yaml, batch_manifest(spec), now);
+      auto b = analysis::make_baseline(yaml, batch_manifest(spec), now);
+      b.update(provenance(sc));  // what wrote it; the comparison reads only "batch", "scenario" and "figures"
       write_file_atomic(o->baseline, [&](std::ostream& os) { analysis::write_baseline(b, os); });
       std::cout << "dyadsim regress: wrote " << o->baseline.string() << ": " << now.size() << " figures × "
                 << spec.replications << " replications\n";

@@ -11,6 +11,7 @@
 #include "apps/commands.h"
 #include "apps/diverged.h"
 #include "apps/output_set.h"
+#include "apps/provenance.h"
 #include "apps/scenario_options.h"
 #include "scenarios/agent_factory.h"
 
@@ -58,12 +59,16 @@ void add_reproduce_command(CLI::App& app) {
     if (!plots.warning.empty()) std::cerr << "dyadsim reproduce: " << plots.warning << '\n';
 
     write_file_atomic(out / "choices.csv", [&](std::ostream& os) { analysis::write_choices_csv(e.records, a, os); });
-    write_file_atomic(out / "summary.json", [&](std::ostream& os) { os << analysis::to_json(a.summary).dump(2) << '\n'; });
-    write_file_atomic(out / "report.md", [&](std::ostream& os) { analysis::write_report_md(a.summary, findings, os); });
+    // What produced it, of the scenario as run (scenario.resolved.yaml): new keys only.
+    nlohmann::ordered_json summary = analysis::to_json(a.summary);
+    summary.update(provenance(r.scenario));
+    const analysis::RunLines run = provenance_lines(r.scenario);
+    write_file_atomic(out / "summary.json", [&](std::ostream& os) { os << summary.dump(2) << '\n'; });
+    write_file_atomic(out / "report.md", [&](std::ostream& os) { analysis::write_report_md(a.summary, findings, os, run); });
     write_file_atomic(out / "index.html",
-                      [&](std::ostream& os) { analysis::write_report_html(a.summary, findings, plots.images, os); });
+                      [&](std::ostream& os) { analysis::write_report_html(a.summary, findings, plots.images, os, run); });
     out.commit();
-    analysis::write_report_md(a.summary, findings, std::cout);
+    analysis::write_report_md(a.summary, findings, std::cout, run);
     if (!e.diverged.empty()) {
       std::cerr << "dyadsim reproduce: " << experiment::describe_diverged(e.diverged) << " (listed in summary.json)\n";
       throw CLI::RuntimeError(3);

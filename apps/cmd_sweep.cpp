@@ -14,6 +14,7 @@
 #include "apps/commands.h"
 #include "apps/diverged.h"
 #include "apps/output_set.h"
+#include "apps/provenance.h"
 #include "apps/scenario_options.h"
 #include "experiment/sweep.h"
 
@@ -104,6 +105,7 @@ void add_sweep_command(CLI::App& app) {
       std::filesystem::create_directories(out / name);
       nlohmann::ordered_json with_cell = experiment::aggregate(results[c]);
       with_cell["cell"] = plan.cells[c].sets;
+      with_cell.update(provenance(plan.cells[c].scenario));  // the cell's scenario: the base with its sets
       write_file_atomic(out / name / "aggregate.json", [&](std::ostream& os) { os << with_cell.dump(2) << '\n'; });
     }
     write_file_atomic(out / "sweep.csv", [&](std::ostream& os) { os << experiment::sweep_csv(plan, results); });
@@ -118,6 +120,10 @@ void add_sweep_command(CLI::App& app) {
                      "**\n\n" +
                      "Per cell figures and the power of each comparison (fraction of replications in which it\n"
                      "is reproduced at the protocol's sample size) are in sweep.csv.\n";
+    const nlohmann::ordered_json run = provenance(base);
+    md += "\nRun: `" + run["command_line"].get<std::string>() + "`, " + version_line() +
+          ", scenario.resolved.yaml CRC-32 " + run["scenario_crc32"].get<std::string>() + ", seed " +
+          std::to_string(base.seed) + ".\n";
     write_file_atomic(out / "sweep.md", [&](std::ostream& os) { os << md; });
     out.commit();
     std::cout << md;

@@ -74,7 +74,7 @@ void write_trial_head(const scenarios::TrialLog& log, const scenarios::Scenario&
   std::ostringstream trial;
   scenarios::write_trial_json(log, s, trial);
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(trial.str());
-  j.update(provenance());  // what produced it; the Python module's trial json has no command line
+  j.update(provenance(s));  // what produced it; the Python module's trial json has none
   write_file_atomic(dir / "trial.json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
   if (!log.ok()) {
     if (log.diagnostics.diverged)

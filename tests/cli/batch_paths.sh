@@ -1,14 +1,21 @@
 #!/bin/sh
 # Every way of running a batch ends in the same files, byte for byte: one process with 1 or
 # 2 jobs, 3 shards merged, 2 MPI ranks, and a run killed with -9 then resumed; a sweep
-# with 1 or 2 jobs. Also the exit codes of dyadsim regress. Usage: batch_paths.sh MODE DYADSIM SCENARIO WORKDIR
+# with 1 or 2 jobs; but for the lines that name the command line that wrote them (batch.json's
+# and aggregate.json's "command_line", sweep.md's "Run:", and so the sizes and CRCs of a sweep's
+# manifest), which differ by design. Also the exit codes of dyadsim regress. Usage: batch_paths.sh MODE DYADSIM SCENARIO WORKDIR
 set -eu
 mode=$1 dyadsim=$2 scenario=$3 work=$4
 n=6
 rm -rf "$work" && mkdir -p "$work"
 run() { "$dyadsim" "$@" > /dev/null 2>> "$work/stderr.log"; }
 reference() { run batch --scenario "$scenario" -n $n --jobs 2 --out "$work/reference"; }
-same() { diff -r "$work/reference" "$1" && echo "$mode: identical to the single-process batch"; }
+differ() { diff -r -I '^  "command_line": ' -I '^Run: `dyadsim ' -I '^      "bytes": ' -I '^      "crc32": ' "$@"; }
+same() {
+  diff -r -I '^  "command_line": ' "$work/reference" "$1" || exit 1
+  echo "$mode: identical to the single-process batch but for the command line"
+  grep -q '"command_line": "dyadsim batch ' "$work/reference/aggregate.json"  # provenance is there
+}
 
 case $mode in
 jobs)
@@ -48,7 +55,8 @@ sweep)
   for j in 1 2; do
     run sweep --scenario "$scenario" --grid robot.force_threshold_N=0.5,0.9 --grid humans.start_mean.mean=0.6,0.7 -n 3 --jobs $j --out "$work/jobs$j"
   done
-  diff -r "$work/jobs1" "$work/jobs2" && echo "sweep: identical for 1 and 2 jobs" ;;
+  differ "$work/jobs1" "$work/jobs2" || exit 1
+  echo "sweep: identical for 1 and 2 jobs but for the command line" ;;
 regress)
   run regress --scenario "$scenario" -n 3 --baseline "$work/baseline.json" --update
   run regress --scenario "$scenario" --baseline "$work/baseline.json"                     # same: 0

@@ -40,7 +40,8 @@ stopped() {
   i=0
   while [ "$(cut -d' ' -f3 /proc/$1/stat 2> /dev/null)" != T ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
 }
-same() { diff -r "$1" "$2" > /dev/null || fail "$2 differs from $1"; }
+# (A batch's command line, which differs between the runs compared, is in its JSON: docs/data.md.)
+same() { diff -r -I '^  "command_line": ' "$1" "$2" > /dev/null || fail "$2 differs from $1"; }
 
 trial() { "$dyadsim" trial --scenario "$scenario" "$@"; }
 S="--scenario $scenario"

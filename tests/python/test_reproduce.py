@@ -4,6 +4,7 @@ import json
 import os
 import threading
 import time
+import zlib
 
 import pytest
 
@@ -19,8 +20,14 @@ def test_reproduce_is_the_command_lines(smoke_reproduction, tmp_path):
     out = tmp_path / "r"
     cli("reproduce", "--scenario", SMOKE, "-j", 1, "--out", out)  # against jobs=2: jobs change nothing
     r = smoke_reproduction
-    assert r.summary == json.loads((out / "summary.json").read_text())
-    assert r.report == (out / "report.md").read_text()
+    summary = json.loads((out / "summary.json").read_text())
+    # The command line's provenance (docs/data.md), which the module's results do not have.
+    assert summary.pop("dyadsim_version").startswith("dyadsim ") and " reproduce " in summary.pop("command_line")
+    crc = "%08x" % zlib.crc32((out / "scenario.resolved.yaml").read_bytes())
+    assert summary.pop("scenario_crc32") == crc and summary.pop("scenario_seed") == r.scenario.get("seed")
+    assert r.summary == summary
+    report, run = (out / "report.md").read_text().split("\n## Run\n")
+    assert r.report == report and "| command line | `dyadsim reproduce " in run
     assert r.scenario.to_yaml() == (out / "scenario.resolved.yaml").read_text()
     csv = read_csv(out / "choices.csv")
     assert list(r.choices) == list(csv)

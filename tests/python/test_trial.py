@@ -35,6 +35,7 @@ def test_trial_is_the_command_lines(dyadsim, tmp_path, condition):
             assert [("NA" if v is None else str(v)) for v in got] == events[name], name
     trial_json = json.loads((tmp_path / "t" / "trial.json").read_text())
     assert trial_json.pop("dyadsim_version").startswith("dyadsim ") and " trial " in trial_json.pop("command_line")
+    assert len(trial_json.pop("scenario_crc32")) == 8 and trial_json.pop("scenario_seed") == 3  # --seed 3
     assert r.json == trial_json and r.diagnostics == trial_json["diagnostics"]  # the rest, key for key
     assert r.roles == (["human", "human", "robot", "robot"] if condition == "HRP" else ["human", "human"])
 
