@@ -36,7 +36,14 @@ FindingCheck start(const paper::Finding& f) {
   return {std::string(f.id), std::string(f.section), std::string(f.statement), std::string(f.paper), "", false};
 }
 
-// A relation of the paper's tables: a > b, a < b at the given level, or a ~ b.
+// Cohen's d in words (|d| < 0.2 is conventionally negligible, however small p is).
+std::string effect(const TestResult& t, const char* name = "d") {
+  if (!std::isfinite(t.cohens_d)) return "";
+  return std::string(", ") + name + " = " + fmt(t.cohens_d, "%.2f") + (std::abs(t.cohens_d) < 0.2 ? " (negligible)" : "");
+}
+
+// A relation of the paper's tables: a > b, a < b at the given level, or a ~ b. It counts
+// with the paper's direction at the paper's level; the effect size is said beside it.
 FindingCheck relation(const RunSummary& s, const paper::Finding& p) {
   FindingCheck f = start(p);
   const std::string a(p.a), b(p.b);
@@ -48,7 +55,7 @@ FindingCheck relation(const RunSummary& s, const paper::Finding& p) {
   }
   const double d = t->mean_a - t->mean_b;
   const char sim_rel = t->p >= 0.05 ? '~' : (d > 0 ? '>' : '<');
-  f.simulated = std::string(1, sim_rel) + t->marks + " (p = " + fmt(t->p, "%.2g") + ")";
+  f.simulated = std::string(1, sim_rel) + t->marks + " (p = " + fmt(t->p, "%.2g") + effect(*t) + ")";
   f.reproduced = p.rel == '~' ? t->p >= 0.05 : (sim_rel == p.rel && t->p < p.level);
   return f;
 }
@@ -87,7 +94,7 @@ FindingCheck check(const RunSummary& s, const paper::Finding& p) {
     case Check::kStarts: {
       const TestResult* t = s.test(p.id);
       if (!t) throw std::logic_error("no starting-time test " + std::string(p.id));
-      f.simulated = fmt(t->mean_a) + " s vs " + fmt(t->mean_b) + " s, p = " + fmt(t->p, "%.2g");
+      f.simulated = fmt(t->mean_a) + " s vs " + fmt(t->mean_b) + " s, p = " + fmt(t->p, "%.2g") + effect(*t, "d_z");
       f.reproduced = t->p < p.level && t->mean_a < t->mean_b;
       break;
     }
@@ -99,6 +106,33 @@ FindingCheck check(const RunSummary& s, const paper::Finding& p) {
     }
   }
   return f;
+}
+
+// Who led in HRP, and the conflicts: the led OPPO choices, won by the partner who led
+// (analyse()'s conflicts_won_by_robot_fraction).
+void write_dominance_md(const RunSummary& s, std::ostream& os) {
+  const Dominance& d = s.dominance;
+  const long won = std::isfinite(d.conflicts_won_by_robot_fraction)
+                       ? std::lround(d.conflicts_won_by_robot_fraction * d.conflicts)
+                       : 0;
+  os << "\n## Dominance (HRP)\n\nThe human led " << pct(d.human_lead_fraction) << " of " << d.n
+     << " led choices (paper: " << pct(paper::kHumanLeadFraction) << "; binomial p = " << fmt(d.p, "%.2g")
+     << "). The robot won " << won << " of " << d.conflicts << " conflicts (HRP OPPO choices with a leader; the partner who led wins), "
+     << pct(d.conflicts_won_by_robot_fraction) << ".\n";
+}
+
+// Every test's difference, its 95 % confidence interval and Cohen's d, as summary.json has them.
+void write_effects_md(const RunSummary& s, std::ostream& os) {
+  os << "\n## Effect sizes\n\n| test | a − b | 95 % CI | d | p | n |\n|---|---|---|---|---|---|\n";
+  const auto row = [&](const TestResult& t, const char* unit) {
+    os << "| `" << t.id << "` | " << fmt(t.difference, "%.4f") << unit << " | [" << fmt(t.ci95_low, "%.4f") << ", "
+       << fmt(t.ci95_high, "%.4f") << "] | " << fmt(t.cohens_d, "%.2f") << " | " << fmt(t.p, "%.2g") << " | " << t.n_a
+       << ", " << t.n_b << " |\n";
+  };
+  for (const TestResult& t : s.t_tests) row(t, "");
+  for (const TestResult& t : s.start_times) row(t, " s");
+  os << "\nPerformance differences are in performance units (1 − RMS / RMS_max); start-time tests are paired "
+        "(leader − follower, d_z).\n";
 }
 
 }  // namespace
@@ -145,7 +179,10 @@ void write_report_md(const RunSummary& s, const std::vector<FindingCheck>& findi
     os << "| " << f.section << " | " << f.statement << " | " << f.paper << " | " << f.simulated << " | "
        << (f.reproduced ? "yes" : "**no**") << " |\n";
   os << "\nMarks: * p < 0.05, ** p < 0.005 (Student's t-test, two-sided, equal variance; Welch's p is in "
-        "summary.json).\n";
+        "summary.json). A relation counts as reproduced with the paper's direction at the paper's level; "
+        "d is Cohen's d (pooled SD), d_z the paired one, |d| < 0.2 negligible.\n";
+  write_dominance_md(s, os);
+  write_effects_md(s, os);
   if (run.empty()) return;
   os << "\n## Run\n\n| | |\n|---|---|\n";
   for (const auto& [label, value] : run) {

@@ -18,6 +18,8 @@ namespace {
 // spread is then rounding noise and t would be meaningless. We also treat se = 0 with
 // zero means (0 / 0) the same way, hence ≤ below.
 constexpr double kConstantRelTol = 10 * std::numeric_limits<double>::epsilon();
+// Welch's test reports no d of its own (stats.h).
+constexpr double kNoD = std::numeric_limits<double>::quiet_NaN();
 // binom.test's relative tolerance when comparing an outcome's probability to the observed.
 constexpr double kBinomialRelErr = 1 + 1e-7;
 
@@ -56,9 +58,10 @@ Summary moments(std::span<const double> x) {
   return moments(x.size(), [x](std::size_t i) { return x[i]; });
 }
 
-// t = effect / se with df degrees of freedom and its two-sided p-value, or the undefined
-// test (all NaN) when se is rounding noise relative to scale (the largest |mean|).
-TTest t_test(double effect, double se, double scale, double df) {
+// t = effect / se with df degrees of freedom, its two-sided p-value and the 95 % interval
+// of the effect, or the undefined test (all NaN) when se is rounding noise relative to
+// scale (the largest |mean|). Cohen's d is effect / sd_for_d.
+TTest t_test(double effect, double se, double scale, double df, double sd_for_d) {
   if (!(se > kConstantRelTol * scale)) return {};  // also catches a NaN se
   const double t = effect / se;
   if (std::isnan(t) || std::isnan(df)) return {};  // overflowed means (inf − inf)
@@ -66,7 +69,8 @@ TTest t_test(double effect, double se, double scale, double df) {
   // Upper tail from the complement form: 1 − cdf would lose every digit of a small p.
   const boost::math::students_t_distribution<double> dist(df);
   const double p = 2.0 * boost::math::cdf(boost::math::complement(dist, std::abs(t)));
-  return {t, df, std::min(p, 1.0)};
+  const double q = boost::math::quantile(boost::math::complement(dist, 0.025));  // t₀.₉₇₅(df)
+  return {t, df, std::min(p, 1.0), effect, effect - q * se, effect + q * se, effect / sd_for_d};
 }
 
 std::string binomial_argument_error(int successes, int trials, double p0) {
@@ -90,7 +94,7 @@ TTest student_t_test(std::span<const double> a, std::span<const double> b) {
   const double df = na + nb - 2.0;
   const double pooled = ((na - 1.0) * sa.sd * sa.sd + (nb - 1.0) * sb.sd * sb.sd) / df;
   const double se = std::sqrt(pooled * (1.0 / na + 1.0 / nb));
-  return t_test(sa.mean - sb.mean, se, std::max(std::abs(sa.mean), std::abs(sb.mean)), df);
+  return t_test(sa.mean - sb.mean, se, std::max(std::abs(sa.mean), std::abs(sb.mean)), df, std::sqrt(pooled));
 }
 
 TTest welch_t_test(std::span<const double> a, std::span<const double> b) {
@@ -104,8 +108,7 @@ TTest welch_t_test(std::span<const double> a, std::span<const double> b) {
   const double vb = sb.sd * sb.sd / nb;
   const double se2 = va + vb;
   const double df = se2 * se2 / (va * va / (na - 1.0) + vb * vb / (nb - 1.0));
-  return t_test(sa.mean - sb.mean, std::sqrt(se2),
-                std::max(std::abs(sa.mean), std::abs(sb.mean)), df);
+  return t_test(sa.mean - sb.mean, std::sqrt(se2), std::max(std::abs(sa.mean), std::abs(sb.mean)), df, kNoD);
 }
 
 TTest paired_t_test(std::span<const double> a, std::span<const double> b) {
@@ -119,14 +122,14 @@ TTest paired_t_test(std::span<const double> a, std::span<const double> b) {
   const Summary d = moments(a.size(), [a, b](std::size_t i) { return a[i] - b[i]; });
   if (d.n < 2) return {};
   const double n = d.n;
-  return t_test(d.mean, d.sd / std::sqrt(n), std::abs(d.mean), n - 1.0);
+  return t_test(d.mean, d.sd / std::sqrt(n), std::abs(d.mean), n - 1.0, d.sd);
 }
 
 TTest one_sample_t_test(std::span<const double> x, double mu) {
   const Summary s = moments(x);
   if (s.n < 2) return {};
   const double n = s.n;
-  return t_test(s.mean - mu, s.sd / std::sqrt(n), std::abs(s.mean), n - 1.0);
+  return t_test(s.mean - mu, s.sd / std::sqrt(n), std::abs(s.mean), n - 1.0, s.sd);
 }
 
 BinomialTest binomial_test(int successes, int trials, double p0) {

@@ -36,11 +36,19 @@ struct Summary {
 Summary summarize(std::span<const double> x);
 
 // A t statistic, its degrees of freedom and the two-sided p-value; all NaN when the test
-// is undefined (see above).
+// is undefined (see above). With them, as R's t.test gives and reviewers ask for: the
+// difference tested (mean(a) − mean(b), or the mean paired difference, or mean − mu), its
+// 95 % confidence interval (difference ± t₀.₉₇₅(df) · se, R's conf.int), and Cohen's d:
+// the difference over the pooled SD for Student's test, over the SD of the differences
+// for the paired test (d_z) and over the SD for one sample; NaN for Welch's test, whose
+// effect size is Student's.
 struct TTest {
   double t = std::numeric_limits<double>::quiet_NaN();
   double df = std::numeric_limits<double>::quiet_NaN();  // may be fractional (Welch)
   double p = std::numeric_limits<double>::quiet_NaN();   // two-sided, in [0, 1]
+  double difference = std::numeric_limits<double>::quiet_NaN();
+  double ci_low = std::numeric_limits<double>::quiet_NaN(), ci_high = std::numeric_limits<double>::quiet_NaN();
+  double cohens_d = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Two independent samples, equal variances assumed (R: t.test(a, b, var.equal = TRUE)):

@@ -74,7 +74,8 @@ TestResult two_sample(std::string id, const std::string& a, const std::string& b
   const TTest s = student_t_test(x, y);
   const TTest w = welch_t_test(x, y);
   const Summary sx = summarize(x), sy = summarize(y);
-  return {std::move(id), a, b, sx.mean, sy.mean, sx.n, sy.n, s.t, s.df, s.p, w.p, significance_marks(s.p)};
+  return {std::move(id), a,        b,         sx.mean, sy.mean, sx.n, sy.n, s.t, s.df, s.p, w.p, significance_marks(s.p),
+          s.difference,  s.ci_low, s.ci_high, s.cohens_d};
 }
 
 }  // namespace
@@ -193,7 +194,7 @@ Analysis analyse(std::vector<ChoiceRecord>& records, const scenarios::Scenario& 
     const Summary l = summarize(lead), f = summarize(follow);
     const TTest t = paired_t_test(lead, follow);
     j.start_times[i] = {start_id(c), "leaders", "followers", l.mean, f.mean, l.n, f.n,
-                        t.t, t.df, t.p, welch_t_test(lead, follow).p, ""};
+                        t.t, t.df, t.p, welch_t_test(lead, follow).p, "", t.difference, t.ci_low, t.ci_high, t.cohens_d};
   }
 
   // Dominance in HRP: who led, the human (partner 0) or the robot.

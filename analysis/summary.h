@@ -49,7 +49,9 @@ struct ConditionPerformance {
   const Summary& of(scenarios::DecisionType t) const;
 };
 // Student's two-sample test (p_welch beside it); a starting-time test is paired, with a the
-// leaders and b the followers.
+// leaders and b the followers. The effect size and interval are those of that test
+// (stats.h): mean_a − mean_b (the mean paired difference), its 95 % confidence interval
+// and Cohen's d (pooled SD; paired: d_z).
 struct TestResult {
   std::string id;  // see above
   std::string a, b;
@@ -57,6 +59,7 @@ struct TestResult {
   int n_a = 0, n_b = 0;
   double t = kNaN, df = kNaN, p = kNaN, p_welch = kNaN;
   std::string marks{};  // "", "*", "**" (the t-tests of Tables II and III and the robot alone)
+  double difference = kNaN, ci95_low = kNaN, ci95_high = kNaN, cohens_d = kNaN;
 };
 struct Dominance {
   double human_lead_fraction = kNaN, robot_lead_fraction = kNaN;

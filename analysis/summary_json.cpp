@@ -17,6 +17,14 @@ constexpr std::array<const char*, 2> kStartKeys = {"HFOP", "HRP"};              
 // JSON has no NaN: undefined figures are null.
 ordered_json number(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
 
+// A test's effect size and interval (new keys: appended after the test's others).
+void effect_json(const TestResult& t, ordered_json& j) {
+  j["difference"] = number(t.difference);
+  j["difference_ci95_low"] = number(t.ci95_low);
+  j["difference_ci95_high"] = number(t.ci95_high);
+  j["cohens_d"] = number(t.cohens_d);
+}
+
 ordered_json stats_json(const Summary& s) { return {{"mean", number(s.mean)}, {"sd", number(s.sd)}, {"n", s.n}}; }
 
 // Reading: a key that is missing or of the wrong type is named in the error.
@@ -35,6 +43,14 @@ int integer(const ordered_json& j, const std::string& where, const char* key) {
   const ordered_json& v = at(j, where, key);
   if (!v.is_number_integer()) throw std::invalid_argument("summary.json: " + where + "/" + key + " is not an integer");
   return v.get<int>();
+}
+// The effect keys, absent from a summary.json written before them: NaN.
+void effect_from(const ordered_json& j, const std::string& where, TestResult& t) {
+  if (!j.contains("cohens_d")) return;
+  t.difference = real(j, where, "difference");
+  t.cohens_d = real(j, where, "cohens_d");
+  t.ci95_low = real(j, where, "difference_ci95_low");
+  t.ci95_high = real(j, where, "difference_ci95_high");
 }
 std::string text(const ordered_json& j, const std::string& where, const char* key) {
   const ordered_json& v = at(j, where, key);
@@ -116,10 +132,12 @@ ordered_json to_json(const RunSummary& s) {
   j["performance"] = perf;
   j["rms_max_m"] = number(s.rms_max_m);
   ordered_json tests = ordered_json::array();
-  for (const TestResult& t : s.t_tests)
+  for (const TestResult& t : s.t_tests) {
     tests.push_back({{"id", t.id}, {"a", t.a}, {"b", t.b}, {"mean_a", number(t.mean_a)}, {"mean_b", number(t.mean_b)},
                      {"n_a", t.n_a}, {"n_b", t.n_b}, {"t", number(t.t)}, {"df", number(t.df)}, {"p", number(t.p)},
                      {"p_welch", number(t.p_welch)}, {"marks", t.marks}});
+    effect_json(t, tests.back());
+  }
   j["t_tests"] = tests;
   ordered_json starts = ordered_json::object();
   for (size_t c = 0; c < kStartKeys.size(); ++c) {
@@ -127,6 +145,7 @@ ordered_json to_json(const RunSummary& s) {
     starts[kStartKeys[c]] = {{"id", t.id}, {"leader_mean_s", number(t.mean_a)}, {"follower_mean_s", number(t.mean_b)},
                              {"n_leader", t.n_a}, {"n_follower", t.n_b}, {"t", number(t.t)}, {"df", number(t.df)},
                              {"p", number(t.p)}, {"p_welch", number(t.p_welch)}};
+    effect_json(t, starts[kStartKeys[c]]);
   }
   j["start_times"] = starts;
   const Dominance& d = s.dominance;
@@ -186,6 +205,7 @@ RunSummary to_summary(const ordered_json& j) {
     s.t_tests.push_back({text(t, w, "id"), text(t, w, "a"), text(t, w, "b"), real(t, w, "mean_a"), real(t, w, "mean_b"),
                          integer(t, w, "n_a"), integer(t, w, "n_b"), real(t, w, "t"), real(t, w, "df"),
                          real(t, w, "p"), real(t, w, "p_welch"), text(t, w, "marks")});
+    effect_from(t, w, s.t_tests.back());
   }
   const ordered_json& starts = at(j, "", "start_times");
   for (size_t c = 0; c < kStartKeys.size(); ++c) {
@@ -194,6 +214,7 @@ RunSummary to_summary(const ordered_json& j) {
     s.start_times[c] = {text(t, w, "id"), "leaders", "followers", real(t, w, "leader_mean_s"),
                         real(t, w, "follower_mean_s"), integer(t, w, "n_leader"), integer(t, w, "n_follower"),
                         real(t, w, "t"), real(t, w, "df"), real(t, w, "p"), real(t, w, "p_welch"), ""};
+    effect_from(t, w, s.start_times[c]);
   }
   const ordered_json& d = at(j, "", "dominance");
   const std::string wd = "/dominance";

@@ -313,7 +313,9 @@ TEST(Experiment, SummaryHasEveryKeyAndCountsAndIsTheSameForAnyJobs) {
       for (const char* f : {"mean", "sd", "n"}) EXPECT_TRUE(s["performance"][c][t].contains(f)) << c << t << f;
   EXPECT_EQ(s["t_tests"].size(), 9u + 9u + 2u);
   for (const auto& t : s["t_tests"])
-    for (const char* f : {"a", "b", "t", "df", "p", "p_welch"}) EXPECT_TRUE(t.contains(f));
+    for (const char* f : {"a", "b", "t", "df", "p", "p_welch", "difference", "difference_ci95_low", "difference_ci95_high",
+                          "cohens_d"})
+      EXPECT_TRUE(t.contains(f)) << f;
   for (const char* c : {"HFOP", "HRP"})
     for (const char* f : {"leader_mean_s", "follower_mean_s", "p"}) EXPECT_TRUE(s["start_times"][c].contains(f));
   for (const char* f : {"human_lead_fraction", "robot_lead_fraction", "p"}) EXPECT_TRUE(s["dominance"].contains(f));
@@ -334,6 +336,20 @@ TEST(Experiment, SummaryHasEveryKeyAndCountsAndIsTheSameForAnyJobs) {
   std::ostringstream md;
   write_report_md(a.summary, findings, md);
   EXPECT_THAT(md.str(), testing::HasSubstr("of the paper's 28 findings"));
+  // The conflicts the robot won, and every test's effect size.
+  const Dominance& d = a.summary.dominance;
+  ASSERT_GT(d.conflicts, 0);
+  const long won = std::lround(d.conflicts_won_by_robot_fraction * d.conflicts);
+  EXPECT_THAT(md.str(), testing::HasSubstr("The robot won " + std::to_string(won) + " of " + std::to_string(d.conflicts) +
+                                           " conflicts"));
+  for (const TestResult& t : a.summary.t_tests) EXPECT_THAT(md.str(), testing::HasSubstr("| `" + t.id + "` | ")) << t.id;
+  // The summary's effect is the difference of its means, inside its interval.
+  for (const TestResult& t : a.summary.t_tests) {
+    if (!std::isfinite(t.t)) continue;
+    EXPECT_NEAR(t.difference, t.mean_a - t.mean_b, 1e-12) << t.id;
+    EXPECT_LT(t.ci95_low, t.difference) << t.id;
+    EXPECT_GT(t.ci95_high, t.difference) << t.id;
+  }
 }
 
 }  // namespace

@@ -141,6 +141,40 @@ TEST(TTest, OneSampleMatchesR) {
   EXPECT_TRUE(MatchesPrinted(r.p, 0.2176, kRPValueDigits));
 }
 
+TEST(TTest, ConfidenceIntervalsMatchR) {
+  // The same calls' "95 percent confidence interval" and mean difference (R prints them to
+  // 7 significant digits).
+  const TTest student = student_t_test(kSleep1, kSleep2);
+  EXPECT_NEAR(student.difference, 0.75 - 2.33, 1e-12);
+  EXPECT_TRUE(MatchesPrinted(student.ci_low, -3.363874, 7));
+  EXPECT_TRUE(MatchesPrinted(student.ci_high, 0.203874, 6));
+  const TTest welch = welch_t_test(kSleep1, kSleep2);
+  EXPECT_TRUE(MatchesPrinted(welch.ci_low, -3.3654832, 8));
+  EXPECT_TRUE(MatchesPrinted(welch.ci_high, 0.2054832, 7));
+  const TTest paired = paired_t_test(kSleep1, kSleep2);
+  EXPECT_NEAR(paired.difference, -1.58, 1e-12);
+  EXPECT_TRUE(MatchesPrinted(paired.ci_low, -2.4598858, 8));
+  EXPECT_TRUE(MatchesPrinted(paired.ci_high, -0.7001142, 7));
+  const TTest one = one_sample_t_test(kSleep1, 0.0);
+  EXPECT_TRUE(MatchesPrinted(one.ci_low, -0.5297804, 7));
+  EXPECT_TRUE(MatchesPrinted(one.ci_high, 2.0297804, 8));
+}
+
+TEST(TTest, CohensDIsTheDifferenceInSdUnitsOfTheTest) {
+  // Student: d = t · sqrt(1/na + 1/nb) (the pooled SD); paired: d_z = t / sqrt(n) (the SD
+  // of the differences); Welch gives none. Sleep: pooled SD sqrt((1.789010² + 2.002249²) / 2).
+  const TTest student = student_t_test(kSleep1, kSleep2);
+  EXPECT_NEAR(student.cohens_d, student.t * std::sqrt(0.2), 1e-12);
+  EXPECT_TRUE(MatchesPrinted(student.cohens_d, -1.58 / std::sqrt((1.789010 * 1.789010 + 2.002249 * 2.002249) / 2), 6));
+  const TTest paired = paired_t_test(kSleep1, kSleep2);
+  EXPECT_NEAR(paired.cohens_d, paired.t / std::sqrt(10.0), 1e-12);
+  EXPECT_TRUE(std::isnan(welch_t_test(kSleep1, kSleep2).cohens_d));
+  // Undefined test, undefined effect.
+  const std::vector<double> one_value{1.0};
+  EXPECT_TRUE(std::isnan(student_t_test(one_value, kSleep2).cohens_d));
+  EXPECT_TRUE(std::isnan(student_t_test(one_value, kSleep2).ci_low));
+}
+
 // ---- t-tests: formulas and conventions -------------------------------------------------
 
 TEST(TTest, TwoSampleFormulasOnExactData) {
