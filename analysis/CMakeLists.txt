@@ -9,6 +9,7 @@ add_library(dyadsim_analysis
   summary.cpp
   summary_json.cpp
   report.cpp
+  report_html.cpp
   plots.cpp
   robot_fit.cpp
   regress.cpp

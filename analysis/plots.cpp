@@ -15,6 +15,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "analysis/paper.h"
+
 namespace dyadsim::analysis {
 
 namespace {
@@ -28,9 +30,21 @@ std::string value(double v) {
   return buf;
 }
 
+// One colour-blind-safe palette for every figure (Okabe & Ito), each line type with its
+// own dash and point type too, so that no two series rely on colour alone.
+constexpr std::array<const char*, 8> kOkabeIto = {"#0072B2", "#E69F00", "#009E73", "#CC79A7",
+                                                  "#D55E00", "#56B4E9", "#000000", "#F0E442"};
+std::string palette() {
+  std::string p;
+  for (size_t i = 0; i < kOkabeIto.size(); ++i)
+    p += "set linetype " + std::to_string(i + 1) + " lc rgb '" + kOkabeIto[i] + "' lw 2 dt " + std::to_string(i % 5 + 1) +
+         " pt " + std::to_string(i + 4) + "\n";
+  return p + "set linetype cycle 8\n";
+}
+
 // The terminal lines for one plot: PNG, then the same plot again as SVG.
 std::string both_terminals(const std::string& name, const std::string& body) {
-  return "set terminal pngcairo size 900,560 noenhanced\nset output '" + name + ".png'\n" + body +
+  return palette() + "set terminal pngcairo size 900,560 noenhanced\nset output '" + name + ".png'\n" + body +
          "set terminal svg size 900,560 noenhanced\nset output '" + name + ".svg'\nreplot\n";
 }
 
@@ -49,24 +63,54 @@ PlotResult write_plots(const Analysis& a, const std::vector<ChoiceRecord>& recor
   const RunSummary& s = a.summary;
   std::vector<std::pair<std::string, std::string>> scripts;  // name, gnuplot body
 
-  {  // Figure 3: performance by condition × decision type, mean ± SD.
-    std::ostringstream d;
-    d << "# condition SAME_mean SAME_sd ONE_mean ONE_sd OPPO_mean OPPO_sd\n";
+  {  // Figure 3: performance per choice, boxplots by condition × decision type, with n and
+     // Table II's marks (SAME–ONE, SAME–OPPO, ONE–OPPO) over each condition.
     using controllers::Condition;
-    for (Condition c : {Condition::kAlone, Condition::kHfop, Condition::kHrp, Condition::kRobotAlone}) {
-      d << controllers::to_string(c);
-      const ConditionPerformance& p = s.performance_of(c);
-      for (const Summary* t : {&p.same, &p.one, &p.oppo}) d << ' ' << value(t->mean) << ' ' << value(t->sd);
-      d << '\n';
+    const std::array<Condition, 4> conds = {Condition::kAlone, Condition::kHfop, Condition::kHrp, Condition::kRobotAlone};
+    const std::array<scenarios::DecisionType, 3> types = {scenarios::DecisionType::kSame, scenarios::DecisionType::kOne,
+                                                          scenarios::DecisionType::kOppo};
+    std::ostringstream d, labels;
+    std::string plot;
+    int block = 0;
+    std::array<bool, 3> titled{};  // the first box of each decision type names it in the key
+    d << "# performance of each analysed choice; one block (gnuplot index) per drawn box\n";
+    for (size_t c = 0; c < conds.size(); ++c) {
+      for (size_t k = 0; k < types.size(); ++k) {
+        std::vector<double> v;
+        for (const ChoiceRecord& r : records)
+          if (r.condition == conds[c] && r.decision_type == types[k] && std::isfinite(r.performance)) v.push_back(r.performance);
+        const double x = 4.0 * c + k;
+        labels << "set label 'n=" << v.size() << "' at " << x << ",1.03 center font ',8'\n";
+        if (v.empty()) continue;
+        d << "# " << controllers::to_string(conds[c]) << ' ' << scenarios::to_string(types[k]) << '\n';
+        for (double p : v) d << value(p) << '\n';
+        d << "\n\n";
+        plot += std::string(plot.empty() ? "plot" : ",") + " 'performance.dat' index " + std::to_string(block++) +
+                " using (" + value(x) + "):1 with boxplot lt " + std::to_string(k + 1) + " dt 1 " +
+                (titled[k] ? std::string("notitle") : "title '" + std::string(scenarios::to_string(types[k])) + "'");
+        titled[k] = true;
+      }
+      std::string marks;  // one line per pair, above the condition's boxes
+      for (const char* pair : {"SAME-ONE", "SAME-OPPO", "ONE-OPPO"}) {
+        const TestResult* t = s.test("tableII." + std::string(controllers::to_string(conds[c])) + "." + pair);
+        if (t)
+          marks.append(marks.empty() ? "" : "\\n")
+              .append(pair)
+              .append(!std::isfinite(t->p) ? " n/a" : t->marks.empty() ? " ns" : " " + t->marks);
+      }
+      if (!marks.empty()) labels << "set label \"" << marks << "\" at " << 4.0 * c + 1 << ",1.17 center font ',8'\n";
     }
     save(plots / "performance.dat", d.str());
+    std::string xtics;
+    for (size_t c = 0; c < conds.size(); ++c)
+      xtics.append(c ? ", '" : "'").append(controllers::to_string(conds[c])).append("' ").append(std::to_string(4 * c + 1));
     scripts.push_back({"performance",
-                       "set title 'Performance by condition and decision type (mean ± SD)'\n"
-                       "set style data histogram\nset style histogram errorbars gap 2 lw 1\n"
-                       "set style fill solid 0.6 border -1\nset yrange [0:1]\nset ylabel 'performance'\n"
-                       "set key top left\n"
-                       "plot 'performance.dat' using 2:3:xtic(1) title 'SAME', '' using 4:5 title 'ONE', "
-                       "'' using 6:7 title 'OPPO'\n"});
+                       "set title \"Performance per analysed choice, by condition and decision type\\n"
+                       "(box: quartiles; above: n, and Table II's t-tests: * p < 0.05, ** p < 0.005, ns)\"\n"
+                       "set style boxplot outliers pointtype 7\nset style fill solid 0.4 border -1\nset boxwidth 0.7\n"
+                       "set yrange [0:1.25]\nset ytics 0,0.2,1\nset ylabel 'performance (1 - RMS / RMS_max)'\n"
+                       "set xrange [-1:15]\nset xtics (" + xtics + ")\nset key bottom left\n" + labels.str() +
+                           (plot.empty() ? "plot NaN notitle" : plot) + "\n"});
   }
   {  // Predictor accuracy vs analysis time.
     std::ostringstream d;
@@ -82,10 +126,28 @@ PlotResult write_plots(const Analysis& a, const std::vector<ChoiceRecord>& recor
     for (int i = 0; i < 7; ++i)
       plot += std::string(i ? "," : "") + " 'accuracy_vs_time.dat' using 1:" + std::to_string(i + 2) +
               " with linespoints title '" + names[i] + "'";
+    // The paper's Table I at its predictor time, in each predictor's colour; 1C as Table I
+    // counts it (every crossing in the window), beside the curve's crossings-by-t.
+    std::ostringstream paper_d;
+    paper_d << "# predictor column, paper's accuracy at " << paper::kPredictorTime_s << " s (Table I)\n";
+    for (const paper::PredictorAccuracy& row : paper::kTableI) {
+      const int column = static_cast<int>(row.predictor);
+      paper_d << column << ' ' << paper::kPredictorTime_s << ' ' << row.accuracy << '\n';
+    }
+    paper_d << 6 << ' ' << paper::kPredictorTime_s << ' ' << paper::kFirstCrossingAccuracy << '\n';
+    save(plots / "accuracy_vs_time_paper.dat", paper_d.str());
+    for (int i = 0; i < 7; ++i)
+      plot += ", 'accuracy_vs_time_paper.dat' using 2:($1 == " + std::to_string(i) + " ? $3 : NaN) with points lt " +
+              std::to_string(i + 1) + " pt 6 ps 2.2 notitle";
+    plot += ", NaN with points lc rgb 'black' pt 6 ps 2.2 title \"paper (Table I, 0.9 s)\"";
+    plot += ", '+' using (" + value(s.first_crossing.mean_time_s) + "):(" + value(s.first_crossing.accuracy) +
+            ") every ::0::0 with points lt 7 pt 9 ps 2 title '1C as Table I counts it (simulated)'";
     save(plots / "accuracy_vs_time.dat", d.str());
     scripts.push_back({"accuracy_vs_time",
-                       "set title 'Predictor accuracy vs analysis time (HFOP)'\nset xlabel 'analysis time after CHOICE start (s)'\n"
-                       "set ylabel 'accuracy'\nset yrange [0:1]\nset key bottom right\nset arrow from 0.9,0 to 0.9,1 nohead dt 2\n" +
+                       "set title \"Predictor accuracy vs analysis time (HFOP): simulated curves, the paper's Table I "
+                       "(circles)\\n1C curve: choices whose first crossing came by t; Table I's 1C counts every crossing "
+                       "in the window, at their mean time\" font ',10'\nset xlabel 'analysis time after CHOICE start (s)'\n"
+                       "set ylabel 'accuracy'\nset yrange [0:1.05]\nset key bottom right font ',9'\nset arrow from 0.9,0 to 0.9,1 nohead dt 2\n" +
                            plot + "\n"});
   }
   {  // 1C accuracy and crossing time vs threshold.
@@ -97,8 +159,12 @@ PlotResult write_plots(const Analysis& a, const std::vector<ChoiceRecord>& recor
                        "set title 'First crossing (1C): accuracy and mean crossing time vs threshold'\n"
                        "set xlabel 'X_TH / X_MAX'\nset ylabel 'accuracy'\nset y2label 'mean crossing time (s)'\n"
                        "set ytics nomirror\nset y2tics\nset yrange [0:1]\nset key bottom right\n"
-                       "plot 'first_crossing_vs_threshold.dat' using 1:2 with linespoints title 'accuracy', "
-                       "'' using 1:3 axes x1y2 with linespoints title 'mean crossing time'\n"});
+                       "plot 'first_crossing_vs_threshold.dat' using 1:2 with linespoints lt 1 title 'accuracy', "
+                       "'' using 1:3 axes x1y2 with linespoints lt 2 title 'mean crossing time', "
+                       "'+' using (0.3):(" + value(paper::kFirstCrossingAccuracy) + ") every ::0::0 with points lt 1 pt 6 ps 2.5 "
+                       "title 'paper: 94.23 % at X_TH = 0.3', "
+                       "'+' using (0.3):(" + value(paper::kFirstCrossingMeanTime_s) + ") every ::0::0 axes x1y2 with points lt 2 "
+                       "pt 6 ps 2.5 title 'paper: 0.899 s at X_TH = 0.3'\n"});
   }
   {  // Start times of leaders and followers (HFOP and HRP): histograms, 50 ms bins.
     constexpr double kBin = 0.05;
@@ -130,7 +196,53 @@ PlotResult write_plots(const Analysis& a, const std::vector<ChoiceRecord>& recor
                        "'' using 1:5 with steps lw 2 dt 2 title 'HRP follower'\n"});
   }
 
-  return draw_with_gnuplot(plots, scripts);
+  {  // The paired difference that starts.<condition>.leader-follower tests: follower − leader.
+    constexpr double kBin = 0.02;
+    constexpr int kBins = 50;  // 0 to 1 s
+    std::array<std::array<int, kBins>, 2> counts{};  // HFOP, HRP
+    for (const ChoiceRecord& r : records) {
+      if (r.leader < 0 || !std::isfinite(r.performance)) continue;
+      const double diff = r.start_time[1 - r.leader] - r.start_time[r.leader];
+      const int bin = static_cast<int>(std::floor(diff / kBin));
+      if (std::isfinite(diff) && bin >= 0 && bin < kBins)
+        ++counts[r.condition == controllers::Condition::kHfop ? 0 : 1][bin];
+    }
+    std::ostringstream d;
+    d << "# bin_centre_s HFOP HRP: choices whose follower started that long after the leader\n";
+    for (int b = 0; b < kBins; ++b) d << (b + 0.5) * kBin << ' ' << counts[0][b] << ' ' << counts[1][b] << '\n';
+    save(plots / "start_time_differences.dat", d.str());
+    std::string title[2];
+    for (int c = 0; c < 2; ++c) {
+      const TestResult& t = s.start_times[c];
+      title[c] = std::string(c ? "HRP" : "HFOP") + ": mean " + value(-t.difference) + " s, 95 % CI [" +
+                 value(-t.ci95_high) + ", " + value(-t.ci95_low) + "], n = " + std::to_string(t.n_a) +
+                 ", p = " + value(t.p);
+    }
+    scripts.push_back({"start_time_differences",
+                       "set title 'Follower start minus leader start, per led choice (the paired test of starts.*)'\n"
+                       "set xlabel 'follower start - leader start (s)'\nset ylabel 'choices per 20 ms'\nset key top right font ',9'\n"
+                       "plot 'start_time_differences.dat' using 1:2 with steps lt 1 title '" + title[0] +
+                           "', '' using 1:3 with steps lt 2 title '" + title[1] + "'\n"});
+  }
+
+  const int hfop = s.first_crossing.n;
+  const std::vector<std::string> captions = {
+      "Performance of every analysed choice (1 − RMS / RMS_max) by condition and decision type: box from the first "
+      "to the third quartile, line at the median, whiskers to 1.5 IQR, points beyond. Above each box its n; above "
+      "each condition its Table II t-tests (Student, two-sided; ns: p ≥ 0.05).",
+      "Each predictor's accuracy on the " + std::to_string(hfop) + " analysed HFOP choices against the analysis time "
+      "t (its best window ending at t); circles: the paper's Table I at 0.9 s (dashed line). The 1C curve counts a "
+      "choice only if its first crossing of ±X_TH came by t; Table I's 1C (the triangle: simulated) counts every "
+      "crossing within the analysis window, at their mean crossing time, so the curve at 0.9 s lies below it.",
+      "1C's accuracy (left axis) and mean crossing time (right axis) against the threshold X_TH / X_MAX (" +
+          std::to_string(hfop) + " HFOP choices); circles: the paper's 94.23 % and 0.899 s at X_TH = 0.3.",
+      "Start times of leaders (solid) and followers (dashed) after the CHOICE start, per 50 ms, HFOP and HRP "
+      "(analysed choices with a leader).",
+      "Follower start minus leader start for each analysed choice with a leader, per 20 ms: the paired difference "
+      "that starts.HFOP and starts.HRP test (mean, 95 % confidence interval, n and p in the key)."};
+  PlotResult out = draw_with_gnuplot(plots, scripts);
+  if (!out.images.empty()) out.captions = captions;
+  return out;
 }
 
 PlotResult draw_with_gnuplot(const fs::path& plots, const std::vector<std::pair<std::string, std::string>>& scripts) {

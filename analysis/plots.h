@@ -12,8 +12,9 @@
 namespace dyadsim::analysis {
 
 struct PlotResult {
-  std::vector<std::string> images;  // file names relative to the output folder
-  std::string warning;              // non-empty if gnuplot is missing
+  std::vector<std::string> images;    // file names relative to the output folder
+  std::vector<std::string> captions;  // write_plots: one per image, what it shows in words
+  std::string warning;                // non-empty if gnuplot is missing
 };
 
 // Writes `text` to `file`; throws std::runtime_error naming the file if it cannot.

@@ -25,13 +25,6 @@ std::string pct(double v) {
   return fmt(100.0 * v, "%.1f") + " %";
 }
 
-// Text as HTML: &, < and > escaped.
-std::string html(std::string_view text) {
-  std::string out;
-  for (char ch : text) out += ch == '&' ? "&amp;" : ch == '<' ? "&lt;" : ch == '>' ? "&gt;" : std::string(1, ch);
-  return out;
-}
-
 FindingCheck start(const paper::Finding& f) {
   return {std::string(f.id), std::string(f.section), std::string(f.statement), std::string(f.paper), "", false};
 }
@@ -190,30 +183,6 @@ void write_report_md(const RunSummary& s, const std::vector<FindingCheck>& findi
     for (char ch : value) cell += ch == '|' ? "\\|" : std::string(1, ch);
     os << "| " << label << " | `" << cell << "` |\n";
   }
-}
-
-void write_report_html(const RunSummary& s, const std::vector<FindingCheck>& findings,
-                       const std::vector<std::string>& plots, std::ostream& os, const RunLines& run) {
-  int reproduced = 0;
-  for (const FindingCheck& f : findings) reproduced += f.reproduced;
-  os << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>dyadsim reproduce</title>\n"
-        "<style>body{font-family:sans-serif;max-width:60em;margin:2em auto}table{border-collapse:collapse}"
-        "td,th{border:1px solid #999;padding:.2em .6em}.no{color:#b00}img{max-width:100%}</style></head><body>\n"
-     << "<h1>dyadsim reproduce</h1>\n<p><b>This run reproduces " << reproduced << " of the paper's "
-     << findings.size() << " findings.</b> Choices analysed: " << s.choices_analysed << ".</p>\n"
-     << "<table><tr><th>section</th><th>finding</th><th>paper</th><th>simulated</th><th>reproduced</th></tr>\n";
-  for (const FindingCheck& f : findings)
-    os << "<tr><td>" << f.section << "</td><td>" << f.statement << "</td><td>" << f.paper << "</td><td>"
-       << f.simulated << "</td><td" << (f.reproduced ? ">yes" : " class=\"no\">no") << "</td></tr>\n";
-  os << "</table>\n";
-  for (const std::string& p : plots) os << "<p><img src=\"" << p << "\" alt=\"" << p << "\"></p>\n";
-  os << "<p>Every number comes from summary.json; every choice is a row of choices.csv.</p>\n";
-  if (!run.empty()) {
-    os << "<h2>Run</h2>\n<table>\n";
-    for (const auto& [label, value] : run) os << "<tr><th>" << html(label) << "</th><td><code>" << html(value) << "</code></td></tr>\n";
-    os << "</table>\n";
-  }
-  os << "</body></html>\n";
 }
 
 }  // namespace dyadsim::analysis

@@ -31,7 +31,13 @@ using RunLines = std::vector<std::pair<std::string, std::string>>;
 
 void write_report_md(const RunSummary& summary, const std::vector<FindingCheck>& findings, std::ostream& os,
                      const RunLines& run = {});
+// A figure of the page: its image (relative to the page) and its caption.
+struct Figure {
+  std::string image, caption;
+};
+// index.html: every table and paragraph of report.md (rendered from it), then each figure
+// with its caption, links to the data files beside the page, and the run's table.
 void write_report_html(const RunSummary& summary, const std::vector<FindingCheck>& findings,
-                       const std::vector<std::string>& plots, std::ostream& os, const RunLines& run = {});
+                       const std::vector<Figure>& figures, std::ostream& os, const RunLines& run = {});
 
 }  // namespace dyadsim::analysis

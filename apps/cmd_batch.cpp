@@ -105,6 +105,7 @@ void add_batch_command(CLI::App& app) {
       "are kept, partial ones redone, and a larger -n extends the batch. --shard i/N runs the\n"
       "replications r with r % N == i (for job arrays; then dyadsim merge). Under mpirun, the\n"
       "ranks share the replications the same way and rank 0 writes the aggregate.");
+  cmd->footer("Example: dyadsim batch --scenario scenarios/smoke.yaml -n 20 -j 2 --out out/batch");
   o->scenario.add_to(*cmd);
   cmd->add_option("--replications,-n", o->spec.replications, "Replications")->check(CLI::Range(1, 100000))->capture_default_str();
   add_jobs_option(*cmd, o->jobs);

@@ -25,6 +25,7 @@ void add_calibrate_command(CLI::App& app) {
       "Search the scenario keys named in a targets file (coordinate descent, step halving) so that\n"
       "the protocol's HFOP and ALONE trials match the paper's figures. Writes DIR/calibration.csv\n"
       "(every evaluation) and DIR/calibrated.yaml (the best scenario, fully resolved).");
+  cmd->footer("Example: dyadsim calibrate --targets scenarios/calibration/targets.yaml --evaluations 20 -j 2 --out out/calibrate");
   o->scenario.add_to(*cmd);
   cmd->add_option("--targets", o->targets, "Targets file")->capture_default_str();
   cmd->add_option("--evaluations", o->evaluations, "Budget, overriding the targets file's")->check(CLI::Range(1, 1000000));

@@ -16,6 +16,7 @@ void add_human_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "human", "The synthetic human subjects: print the default population's traits (mean, SD,\n"
                "range), or with --dot their decision table as Graphviz.");
+  cmd->footer("Example: dyadsim human --dot | dot -Tpng -o humans.png");
   cmd->add_flag("--dot", *dot, "Print the decision table (Graphviz) generated from the transitions the humans run");
   cmd->callback([dot] {
     if (*dot) {

@@ -35,6 +35,7 @@ void add_merge_command(CLI::App& app) {
       "merge",
       "Merge the folders of every shard of a batch (dyadsim batch --shard i/N) into one batch\n"
       "folder: its replications and aggregate, byte-identical to a single-process batch.");
+  cmd->footer("Example: dyadsim batch -n 20 --shard 0/2 --out out/s0; dyadsim batch -n 20 --shard 1/2 --out out/s1;\n         dyadsim merge --out out/batch out/s0 out/s1");
   cmd->add_option("shards", o->shards, "The shards' folders")->required();
   cmd->add_option("--out", o->out, "The merged batch folder")->required();
   cmd->callback([o] {

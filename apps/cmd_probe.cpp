@@ -87,6 +87,7 @@ void add_probe_command(CLI::App& app) {
       "agents, and write the response (probe.csv) and fitted properties (probe.json):\n"
       "effective mass vs the value expected from the parameters, stability, and for\n"
       "opposing forces the handle mismatch and coupling stiffness.");
+  probe->footer("Example: dyadsim probe --condition HRP --force-step 1 --duration 0.5 --out out/probe");
   probe->add_option("--condition", condition, "ALONE, HFOP, HRP or ROBOT_ALONE")
       ->check(CLI::IsMember({"ALONE", "HFOP", "HRP", "ROBOT_ALONE"}))
       ->capture_default_str();

@@ -36,6 +36,7 @@ void add_regress_command(CLI::App& app) {
       "A resolved scenario other than the baseline's is a change too (its keys are listed) unless\n"
       "--allow-scenario-change is given.\n"
       "Exit code 0: the same, 1: changed (the diff is printed), 2: could not run, 3: trials diverged.");
+  cmd->footer("Example: dyadsim regress --scenario scenarios/regress.yaml --baseline tests/baselines/regress.json -j 2");
   o->scenario.add_to(*cmd);
   cmd->add_option("--baseline", o->baseline, "Baseline file (JSON)")->required();
   cmd->add_flag("--update", o->update, "Write the baseline from this run instead of comparing");

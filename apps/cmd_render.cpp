@@ -66,6 +66,7 @@ void add_render_command(CLI::App& app) {
                 "DIR/frame_000000.png... or, with --video, one video through ffmpeg; also\n"
                 "DIR/render.json (GL renderer and version, frames, size, fps), DIR/trial.json,\n"
                 "DIR/events.csv and DIR/scenario.resolved.yaml.");
+  cmd->footer("Example: dyadsim render --condition HFOP --from 2 --to 4 --fps 25 --out out/frames");
   cmd->add_option("--condition", o->condition, "HFOP, HRP, ALONE or ROBOT_ALONE")
       ->check(CLI::IsMember({"HFOP", "HRP", "ALONE", "ROBOT_ALONE"}))
       ->capture_default_str();

@@ -31,6 +31,7 @@ void add_reproduce_command(CLI::App& app) {
       "Run the paper's protocol (default: the built-in paper scenario) and analyse it as the paper did.\n"
       "Writes DIR/choices.csv (one row per analysed choice), DIR/summary.json, DIR/report.md,\n"
       "DIR/index.html, DIR/plots/ and DIR/scenario.resolved.yaml; prints the report.");
+  cmd->footer("Example: dyadsim reproduce --scenario scenarios/smoke.yaml -j 2 --out out/smoke");
   o->scenario.add_to(*cmd);
   add_jobs_option(*cmd, o->jobs);
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
@@ -63,10 +64,12 @@ void add_reproduce_command(CLI::App& app) {
     nlohmann::ordered_json summary = analysis::to_json(a.summary);
     summary.update(provenance(r.scenario));
     const analysis::RunLines run = provenance_lines(r.scenario);
+    std::vector<analysis::Figure> figures;
+    for (size_t i = 0; i < plots.images.size(); ++i) figures.push_back({plots.images[i], plots.captions.at(i)});
     write_file_atomic(out / "summary.json", [&](std::ostream& os) { os << summary.dump(2) << '\n'; });
     write_file_atomic(out / "report.md", [&](std::ostream& os) { analysis::write_report_md(a.summary, findings, os, run); });
     write_file_atomic(out / "index.html",
-                      [&](std::ostream& os) { analysis::write_report_html(a.summary, findings, plots.images, os, run); });
+                      [&](std::ostream& os) { analysis::write_report_html(a.summary, findings, figures, os, run); });
     out.commit();
     analysis::write_report_md(a.summary, findings, std::cout, run);
     if (!e.diverged.empty()) {

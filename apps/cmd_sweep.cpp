@@ -4,6 +4,7 @@
 // cells are experiment/sweep.h's; this file parses the options and writes the files.
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <tuple>
@@ -35,16 +36,19 @@ void write_heatmaps(const experiment::SweepPlan& plan,
   using analysis::RunSummary;
   const std::vector<experiment::SweepAxis>& axes = plan.axes;
   std::filesystem::create_directories(plots);
-  // Name, the summary.json figure (for the data file's header), and the figure.
-  const std::vector<std::tuple<std::string, std::string, experiment::Figure>> figures = {
+  // Name, the summary.json figure (for the data file's header), the figure, and its title in words.
+  const std::vector<std::tuple<std::string, std::string, experiment::Figure, std::string>> figures = {
       {"hrp_performance", "/performance/HRP/ALL/mean",
-       [](const RunSummary& s) { return s.performance_of(controllers::Condition::kHrp).all.mean; }},
+       [](const RunSummary& s) { return s.performance_of(controllers::Condition::kHrp).all.mean; },
+       "HRP performance (1 - RMS / RMS_max)"},
       {"human_lead_fraction", "/dominance/human_lead_fraction",
-       [](const RunSummary& s) { return s.dominance.human_lead_fraction; }},
+       [](const RunSummary& s) { return s.dominance.human_lead_fraction; }, "Fraction of led HRP choices the human led"},
       {"conflicts_won_by_robot", "/dominance/conflicts_won_by_robot_fraction",
-       [](const RunSummary& s) { return s.dominance.conflicts_won_by_robot_fraction; }}};
+       [](const RunSummary& s) { return s.dominance.conflicts_won_by_robot_fraction; },
+       "Fraction of HRP conflicts the robot won"}};
   std::vector<std::pair<std::string, std::string>> scripts;
-  for (const auto& [name, pointer, figure] : figures) {
+  const size_t replications = results.empty() ? 0 : results.front().size();
+  for (const auto& [name, pointer, figure, words] : figures) {
     std::ostringstream d;
     d << "# " << axes[0].key << " index, " << axes[1].key << " index, " << pointer << "\n";
     for (size_t i = 0; i < axes[0].values.size(); ++i) {
@@ -56,9 +60,15 @@ void write_heatmaps(const experiment::SweepPlan& plan,
     std::string xt, yt;
     for (size_t i = 0; i < axes[0].values.size(); ++i) xt += (i ? ", " : "") + ("'" + axes[0].values[i] + "' ") + std::to_string(i);
     for (size_t k = 0; k < axes[1].values.size(); ++k) yt += (k ? ", " : "") + ("'" + axes[1].values[k] + "' ") + std::to_string(k);
-    scripts.push_back({name, "set title '" + name + " (mean over replications)'\nset xlabel '" + axes[0].key +
-                                 "'\nset ylabel '" + axes[1].key + "'\nset xtics (" + xt + ")\nset ytics (" + yt +
-                                 ")\nset datafile missing 'NA'\nplot '" + name + ".dat' using 1:2:3 with image notitle\n"});
+    // Every figure is a fraction: one fixed colour range [0, 1] (a sequential, colour-blind-safe
+    // viridis ramp), labelled, with each cell's value written in it.
+    scripts.push_back({name, "set title \"" + words + ", mean over " + std::to_string(replications) +
+                                 " replications per cell\"\nset xlabel '" + axes[0].key + "'\nset ylabel '" +
+                                 axes[1].key + "'\nset xtics (" + xt + ")\nset ytics (" + yt +
+                                 ")\nset cbrange [0:1]\nset cblabel '" + words + " (fraction)'\n"
+                                 "set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 '#fde725')\n"
+                                 "set style textbox opaque noborder\nset datafile missing 'NA'\nplot '" + name + ".dat' using 1:2:3 with image notitle, '' using "
+                                 "1:2:(sprintf('%.2f', $3)) with labels boxed font ',11' notitle\n"});
   }
   const analysis::PlotResult drawn = analysis::draw_with_gnuplot(plots, scripts);
   if (!drawn.warning.empty()) std::cerr << "dyadsim sweep: " << drawn.warning << '\n';
@@ -81,6 +91,7 @@ void add_sweep_command(CLI::App& app) {
       "key) and write DIR/sweep.csv (one row per cell: HRP performance per decision type, human-lead\n"
       "fraction, conflicts won by the robot, and the power of each of the paper's comparisons),\n"
       "DIR/sweep.md (the best cells) and DIR/cell_NNN/aggregate.json.");
+  cmd->footer("Example: dyadsim sweep --grid robot.force_threshold_N=0.5,0.9 --grid humans.start_mean.mean=0.6,0.7 -n 10 --out out/sweep");
   o->scenario.add_to(*cmd);
   cmd->add_option("--grid", o->grid, "key=v1,v2,... (repeatable)")->required();
   cmd->add_option("--replications,-n", o->replications, "Replications per cell")->check(CLI::Range(1, 100000))->capture_default_str();
@@ -112,12 +123,41 @@ void add_sweep_command(CLI::App& app) {
     if (axes.size() == 2) write_heatmaps(plan, results, out / "plots");
 
     const experiment::BestCells best = experiment::best_cells(results);
+    // The cells whose figure equals the best cell's: a best cell among ties is no answer.
+    // (best_cells' scores: the distance to the paper's human-lead fraction, the mean HRP performance.)
+    const auto ties = [&](size_t of, const std::function<double(size_t)>& score) {
+      std::string t;
+      int n = 0;
+      for (size_t c = 0; c < results.size(); ++c)
+        if (c != of && score(c) == score(of)) t.append(n++ ? "; " : "").append(experiment::describe(plan.cells[c]));
+      return n ? " (tied with " + std::to_string(n) + " other cell(s): " + t + ")" : std::string();
+    };
+    const auto lead = [&](size_t c) {
+      return std::abs(experiment::mean_of(results[c], [](const analysis::RunSummary& s) {
+                        return s.dominance.human_lead_fraction;
+                      }) - analysis::paper::kHumanLeadFraction);
+    };
+    const auto perf = [&](size_t c) {
+      using analysis::RunSummary;
+      const auto& r = results[c];
+      constexpr controllers::Condition kHrp = controllers::Condition::kHrp;
+      return (experiment::mean_of(r, [](const RunSummary& s) { return s.performance_of(kHrp).same.mean; }) +
+              experiment::mean_of(r, [](const RunSummary& s) { return s.performance_of(kHrp).one.mean; }) +
+              experiment::mean_of(r, [](const RunSummary& s) { return s.performance_of(kHrp).oppo.mean; })) /
+             3.0;
+    };
     std::string md = "# dyadsim sweep: " + std::to_string(plan.cells.size()) + " cells × " +
                      std::to_string(o->replications) + " replications\n\n" +
-                     "- Human-lead fraction closest to the paper's " + num(100 * analysis::paper::kHumanLeadFraction) +
-                     " %: **" + experiment::describe(plan.cells[best.closest_lead]) + "**\n" +
-                     "- Highest mean HRP performance: **" + experiment::describe(plan.cells[best.best_performance]) +
-                     "**\n\n" +
+                     "Each cell's figures are means over its " + std::to_string(o->replications) +
+                     " replications (one protocol each)." +
+                     (o->replications < 10 ? " **Fewer than 10 replications per cell: differences between cells "
+                                             "are within the seed-to-seed spread; rerun with -n 10 or more before "
+                                             "choosing a cell.**"
+                                           : std::string()) +
+                     "\n\n- Human-lead fraction closest to the paper's " + num(100 * analysis::paper::kHumanLeadFraction) +
+                     " %: **" + experiment::describe(plan.cells[best.closest_lead]) + "**" + ties(best.closest_lead, lead) +
+                     "\n- Highest mean HRP performance: **" + experiment::describe(plan.cells[best.best_performance]) +
+                     "**" + ties(best.best_performance, perf) + "\n\n" +
                      "Per cell figures and the power of each comparison (fraction of replications in which it\n"
                      "is reproduced at the protocol's sample size) are in sweep.csv.\n";
     const nlohmann::ordered_json run = provenance(base);

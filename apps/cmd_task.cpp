@@ -21,6 +21,7 @@ void add_task_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "task", "Write the path of a trial (DIR/path.csv: time; centre, left and right path positions;\n"
               "segment kind; choice index; decision type; each subject's highlight).");
+  cmd->footer("Example: dyadsim task --seed 3 --dt 0.005 --out out/task");
   o->scenario.add_to(*cmd);
   cmd->add_option("--dt", o->dt, "Sampling period of the CSV, s")->check(finite_range(1e-4, 3600))->capture_default_str();
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();

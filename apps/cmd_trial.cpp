@@ -69,6 +69,7 @@ void add_trial_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "trial", "Run one trial of a condition and write DIR/events.csv, DIR/trial.json,\n"
                "DIR/scenario.resolved.yaml and, with --samples, DIR/samples.csv at 1 kHz.");
+  cmd->footer("Example: dyadsim trial --condition HRP --seed 3 --samples --out out/trial\n         dyadsim trial --run out/reproduce --trial d00-t5-HRP --samples --out out/d00-t5 (a trial reproduce analysed)");
   cmd->add_option("--condition", o->condition, "HFOP, HRP, ALONE or ROBOT_ALONE")
       ->check(CLI::IsMember({"HFOP", "HRP", "ALONE", "ROBOT_ALONE"}))
       ->capture_default_str();

@@ -71,6 +71,10 @@ foreach(mode IN ITEMS trial reproduce render batch resume merge lock disk)
                    ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/faults-${mode})
   set_tests_properties(cli.faults.${mode} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+# index.html as a browser reads it: every table, figure, caption and link (tests/cli/report_page.py).
+add_test(NAME cli.report_page
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_page.py $<TARGET_FILE:dyadsim>
+                 ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli-report-page)
 
 # The Python module (tests/python/, pytest): against the command line's own files.
 if(DYADSIM_WITH_PYTHON)

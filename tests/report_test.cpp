@@ -212,3 +212,41 @@ TEST(Findings, DocsListEveryFindingId) {
 
 }  // namespace
 }  // namespace dyadsim::analysis
+
+namespace dyadsim::analysis {
+namespace {
+
+// index.html renders report.md: as many tables, each finding, each figure with its caption
+// and its data links, and the run's table; text is escaped.
+TEST(ReportHtml, HasEveryTableOfTheReportEachFigureAndTheRun) {
+  const RunSummary s = holding_summary();
+  const auto findings = check_findings(s);
+  const RunLines run = {{"command line", "dyadsim reproduce --set a=<b> --out x|y"}};
+  std::ostringstream md, html;
+  write_report_md(s, findings, md, run);
+  write_report_html(s, findings, {{"plots/performance.png", "Performance & n"}}, html, run);
+  size_t md_tables = 0;
+  std::istringstream lines(md.str());
+  bool in_table = false;
+  for (std::string line; std::getline(lines, line);) {
+    md_tables += line.starts_with("|") && !in_table;
+    in_table = line.starts_with("|");
+  }
+  const std::string page = html.str();
+  size_t html_tables = 0;
+  for (size_t at = page.find("<table>"); at != std::string::npos; at = page.find("<table>", at + 1)) ++html_tables;
+  EXPECT_EQ(md_tables, 5u);  // Table I, performance, findings, effect sizes, run
+  EXPECT_EQ(html_tables, md_tables);
+  for (const char* h : {"Table I", "Performance", "Findings", "Dominance (HRP)", "Effect sizes", "Run"})
+    EXPECT_THAT(page, testing::HasSubstr("<h2>" + std::string(h))) << h;
+  for (const FindingCheck& f : findings) EXPECT_THAT(page, testing::HasSubstr("<td>" + f.statement + "</td>"));
+  EXPECT_THAT(page, testing::HasSubstr("<img src=\"plots/performance.png\""));
+  EXPECT_THAT(page, testing::HasSubstr("Figure 1. Performance &amp; n"));
+  EXPECT_THAT(page, testing::HasSubstr("<a href=\"plots/performance.dat\">data</a>"));
+  EXPECT_THAT(page, testing::HasSubstr("<a href=\"choices.csv\">"));
+  EXPECT_THAT(page, testing::HasSubstr("<code>dyadsim reproduce --set a=&lt;b&gt; --out x|y</code>"));
+  EXPECT_LT(page.find("Figure 1."), page.find("<h2>Run"));
+}
+
+}  // namespace
+}  // namespace dyadsim::analysis

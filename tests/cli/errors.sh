@@ -74,6 +74,12 @@ expect 2 "--condition" -- trial $S --condition HFP $out
 expect 0 -- --help
 expect 0 -- trial --help
 expect 0 -- --version
+# Every command's --help ends with an example (scenario's is issue 17's).
+for c in probe task trial reproduce robot human render calibrate batch sweep merge regress; do
+  "$dyadsim" $c --help > "$work/stdout" 2>&1
+  { grep -q "^Example: dyadsim " "$work/stdout" && grep -q "dyadsim $c " "$work/stdout"; } || {
+    echo "FAIL no example in dyadsim $c --help"; failures=$((failures + 1)); }
+done
 long=$(head -c 100000 /dev/zero | tr '\0' 7)
 expect 2 "characters)" -- trial $S --set "task.x_max=x$long" $out
 [ "$(wc -c < "$work/stderr")" -lt 1000 ] || { echo "FAIL a 100 kB value echoed whole"; failures=$((failures + 1)); }
