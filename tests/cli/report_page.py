@@ -2,9 +2,10 @@
 """index.html of a smoke reproduce, read as a browser would (Python's html.parser): every
 table of report.md is on the page, every image and link resolves to a file of the run,
 every figure has a caption, and the run's provenance is shown. Every CSV of the folder
-loads with Python's csv module with one field count.
+loads with Python's csv module with one field count, and with pandas' read_csv (its
+defaults, and na_values="NA") where pandas is installed (scripts/install-deps has it).
 
-Usage: report_page.py DYADSIM SCENARIO WORKDIR. Python standard library only."""
+Usage: report_page.py DYADSIM SCENARIO WORKDIR. Python standard library (and pandas)."""
 import csv
 import shutil
 import subprocess
@@ -57,16 +58,25 @@ def main(dyadsim, scenario, work):
     for needed in ("dyadsim version", "command line", "dyadsim reproduce --scenario", "Table I", "Effect sizes"):
         if needed not in text:
             failures.append(f"no '{needed}' on the page")
+    try:
+        import pandas
+    except ImportError:
+        pandas = None
+        print("pandas not installed: CSVs checked with the csv module only")
     for f in sorted(out.rglob("*.csv")):
         with open(f, newline="") as fh:
             rows = list(csv.reader(fh))
         widths = {len(row) for row in rows}
         if len(widths) != 1:
             failures.append(f"{f.name}: rows of {sorted(widths)} fields")
+        if pandas:
+            frame = pandas.read_csv(f, na_values=["NA"], keep_default_na=False)
+            if list(frame.columns) != rows[0] or len(frame) != len(rows) - 1 or pandas.read_csv(f).shape != frame.shape:
+                failures.append(f"{f.name}: pandas reads {frame.shape}, csv {len(rows) - 1} rows of {rows[0][:3]}...")
     if failures:
         sys.exit("FAIL: " + "\n      ".join(failures))
     print(f"index.html: {page.tables} tables, {len(page.images)} figures with captions, "
-          f"{len(page.links)} links, all resolve")
+          f"{len(page.links)} links, all resolve; CSVs read by csv" + (" and pandas" if pandas else ""))
 
 
 if __name__ == "__main__":
