@@ -75,7 +75,7 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
     throw std::invalid_argument("robot fit: " + std::to_string(f.n) + " informed HFOP leader(s) with a start time and " +
                                 std::to_string(f.reaches) +
                                 " with a completed reach, 2 and 1 needed: more dyads or choices, or --no-robot-fit");
-  const Summary s = summarize(leaders);
+  const SampleStats s = summarize(leaders);
   f.leader_mean_s = s.mean;
   f.leader_sd_s = s.sd;
   f.movement_time_s = median(reaches);

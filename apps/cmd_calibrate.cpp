@@ -7,6 +7,7 @@
 #include "apps/commands.h"
 #include "apps/output_set.h"
 #include "apps/scenario_options.h"
+#include "scenarios/table.h"
 
 namespace dyadsim::apps {
 
@@ -24,6 +25,7 @@ void add_calibrate_command(CLI::App& app) {
       "Search the scenario keys named in a targets file (coordinate descent, step halving) so that\n"
       "the protocol's HFOP and ALONE trials match the paper's figures. Writes DIR/calibration.csv\n"
       "(every evaluation) and DIR/calibrated.yaml (the best scenario, fully resolved).");
+  cmd->footer("Example: dyadsim calibrate --targets scenarios/calibration/targets.yaml --evaluations 20 -j 2 --out out/calibrate");
   o->scenario.add_to(*cmd);
   cmd->add_option("--targets", o->targets, "Targets file")->capture_default_str();
   cmd->add_option("--evaluations", o->evaluations, "Budget, overriding the targets file's")->check(CLI::Range(1, 1000000));
@@ -43,8 +45,9 @@ void add_calibrate_command(CLI::App& app) {
     const auto log_path = out / "calibration.csv";
     std::ofstream log(log_path, std::ios::trunc);
     log << "evaluation,accepted,loss";
-    for (const auto& p : spec.parameters) log << ',' << p.key;
-    for (const auto& t : spec.targets) log << ",sim:" << t.figure();
+    // Plain identifiers (docs/data.md): "humans.start_mean.mean" -> humans_start_mean_mean.
+    for (const auto& p : spec.parameters) log << ',' << scenarios::column_id(p.key);
+    for (const auto& t : spec.targets) log << ',' << scenarios::column_id("sim_" + t.figure());
     log << '\n';
     auto num = [&](double v) {
       char buf[32];

@@ -11,6 +11,7 @@
 #include "apps/batch_dir.h"
 #include "apps/commands.h"
 #include "apps/diverged.h"
+#include "apps/provenance.h"
 #include "apps/scenario_options.h"
 
 namespace dyadsim::apps {
@@ -35,6 +36,7 @@ void add_regress_command(CLI::App& app) {
       "A resolved scenario other than the baseline's is a change too (its keys are listed) unless\n"
       "--allow-scenario-change is given.\n"
       "Exit code 0: the same, 1: changed (the diff is printed), 2: could not run, 3: trials diverged.");
+  cmd->footer("Example: dyadsim regress --scenario scenarios/regress.yaml --baseline tests/baselines/regress.json -j 2");
   o->scenario.add_to(*cmd);
   cmd->add_option("--baseline", o->baseline, "Baseline file (JSON)")->required();
   cmd->add_flag("--update", o->update, "Write the baseline from this run instead of comparing");
@@ -101,7 +103,8 @@ void add_regress_command(CLI::App& app) {
     for (const std::string& t : texts) summaries.push_back(parse_json(t, "a replication's summary.json"));
     const analysis::FigureTable now = analysis::figure_table(summaries);
     if (o->update) {
-      const auto b = analysis::make_baseline(yaml, batch_manifest(spec), now);
+      auto b = analysis::make_baseline(yaml, batch_manifest(spec), now);
+      b.update(provenance(sc));  // what wrote it; the comparison reads only "batch", "scenario" and "figures"
       write_file_atomic(o->baseline, [&](std::ostream& os) { analysis::write_baseline(b, os); });
       std::cout << "dyadsim regress: wrote " << o->baseline.string() << ": " << now.size() << " figures × "
                 << spec.replications << " replications\n";
