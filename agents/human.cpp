@@ -58,6 +58,14 @@ void Human::begin_choice(double seen_cursor, const Screen& screen) {
   go(side_ != Side::kNone ? Cause::kChoiceAheadInformed : Cause::kChoiceAheadUninformed);
 }
 
+// Without information, at its own start time: the side the partner's estimated goal leans
+// to, when the estimate is off the centre line by more than twice its posterior SD (a
+// partner whose initiative is felt but not yet clear); otherwise either side (a fair coin).
+Side Human::uninformed_pick(double goal_off_centre) {
+  if (std::abs(goal_off_centre) > 2.0 * perception_.partner_goal_sd()) return side_of(goal_off_centre);
+  return coin(rng_);
+}
+
 // Waiting: the first to move decides.
 void Human::decide_initiative(double t, const Observation& obs) {
   // Partner initiative: its estimated goal has left the centre line, and goes beyond where
@@ -84,7 +92,7 @@ void Human::decide_initiative(double t, const Observation& obs) {
     go(cause);
   } else if (t >= start_time_) {
     const bool informed = side_ != Side::kNone;
-    move_to(informed ? side_ : coin(rng_), t, obs, traits_.movement_time);
+    move_to(informed ? side_ : uninformed_pick(off_centre), t, obs, traits_.movement_time);
     go(informed ? Cause::kStartTime : Cause::kUninformedOwnChoice);
   }
 }

@@ -37,6 +37,7 @@ class HumanPerception {
 
   // The partner's goal as felt (a haptic delay ago), m.
   double partner_goal_felt() const { return partner_.goal(); }
+  double partner_goal_sd() const { return partner_.goal_sd(); }  // m, its posterior SD
   // The same carried forward over the subject's own delays, where it drives the hand.
   double partner_goal_now() const;
 

@@ -85,7 +85,7 @@ void visit_fields(P& p, V&& v) {
     p.initiative_fraction);
   v("start_time_mean_s", {"s", Range::at_least(0.0), kFitted}, p.start_time_mean_s);
   v("start_time_sd_s", {"s", Range::at_least(0.0), kFitted}, p.start_time_sd_s);
-  v("one_extra_delay_s", {"s", Range::at_least(0.0), "paper: a greater starting time when uninformed; value ours"},
+  v("one_extra_delay_s", {"s", Range::at_least(0.0), "paper: a greater starting time when uninformed; fitted from the humans (robot_fit.h), placeholder until then"},
     p.one_extra_delay_s);
   v("movement_time_s", {"s", Range::above(0.0), "fitted: the HFOP leaders' median reach (docs/robot.md); default ours"}, p.movement_time_s);
   v("body_stiffness_N_m", {"N/m", Range::left_open(0.0, 5000.0), "fitted: the robot alone tracks BODY with the humans' ALONE error (paper: lowered, not too perfect)"},

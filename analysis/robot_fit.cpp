@@ -53,10 +53,15 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
   const double u_start = min_jerk_time_fraction(sc.analysis.initiative_fraction);
   const double u_done = min_jerk_time_fraction(sc.analysis.completion_fraction);
   const double x_done = sc.analysis.completion_fraction * sc.task.x_max;
-  std::vector<double> leaders, reaches;
+  std::vector<double> leaders, reaches, one_later;
   for (const ChoiceRecord& r : records) {
-    if (r.condition != controllers::Condition::kHfop || (r.training && !sc.analysis.include_training) || r.leader < 0)
-      continue;
+    if (r.condition != controllers::Condition::kHfop || (r.training && !sc.analysis.include_training)) continue;
+    if (r.decision_type == scenarios::DecisionType::kOne) {
+      const int informed = r.told[0] != 0 ? 0 : 1;
+      if (r.told[1 - informed] == 0 && std::isfinite(r.start_time[0]) && std::isfinite(r.start_time[1]))
+        one_later.push_back(r.start_time[1 - informed] - r.start_time[informed]);
+    }
+    if (r.leader < 0) continue;
     const int l = r.leader;
     if (r.told[l] == 0 || r.told[l] != r.chosen || !std::isfinite(r.start_time[l])) continue;
     leaders.push_back(r.start_time[l]);
@@ -84,6 +89,8 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
   // standard deviation of the human behavior data": the leaders' crossing times, as they are.
   f.start_time_mean_s = f.leader_mean_s;
   f.start_time_sd_s = f.leader_sd_s;
+  f.one_pairs = static_cast<int>(one_later.size());
+  f.one_extra_delay_s = f.one_pairs >= 2 ? std::max(0.0, summarize(one_later).mean) : sc.robot.one_extra_delay_s;
   f.choice_stiffness_N_m = sc.humans["stiffness"].mean;
   f.body_stiffness_N_m = sc.robot.body_stiffness_N_m;
   if (!alone_body_rms.empty()) {

@@ -24,6 +24,9 @@ namespace dyadsim::analysis {
 //  - BODY stiffness: the one at which the robot alone tracks BODY with the error of the
 //    humans alone (the paper's "not too perfect to be human"), searched by bisection on
 //    short robot-alone BODY runs of this replication (experiment/robot_probe.h);
+//  - later start without information: in the analysed HFOP ONE choices, how much later the
+//    uninformed partner crossed X_TH than the informed one (mean of the paired differences,
+//    at least 0; the paper's "greater starting time" of an uninformed robot);
 //  - CHOICE stiffness: the humans' (the population's mean finger stiffness). The paper's
 //    robot is "designed to model human"; an impedance stiffer than its partner's would hold
 //    an initiating human back until it gives up, one softer would be dragged around.
@@ -33,6 +36,8 @@ struct RobotFit {
   int reaches = 0;                   // leaders the movement time came from
   double movement_time_s = 0.0;      // the robot's fitted movement time
   double start_time_mean_s = 0.0, start_time_sd_s = 0.0;  // the robot's fitted parameters
+  int one_pairs = 0;                 // HFOP ONE choices the later start came from
+  double one_extra_delay_s = 0.0;
   double choice_stiffness_N_m = 0.0;
   double alone_body_rms_m = 0.0;     // the humans' ALONE BODY error, the target
   double body_rms_m = 0.0;           // the robot's, at the fitted stiffness
@@ -50,8 +55,8 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
 // second, m) of each unit of a trial, in unit order.
 std::vector<double> body_tracking_rms(const scenarios::TrialLog& log);
 // The robot.* keys the fit sets: a sweep over one of them would be overwritten in every cell.
-inline constexpr std::array<std::string_view, 5> kRobotFittedKeys = {"robot.start_time_mean_s", "robot.start_time_sd_s",
-                                                              "robot.movement_time_s", "robot.choice_stiffness_N_m",
-                                                              "robot.body_stiffness_N_m"};
+inline constexpr std::array<std::string_view, 6> kRobotFittedKeys = {
+    "robot.start_time_mean_s",    "robot.start_time_sd_s",      "robot.one_extra_delay_s",
+    "robot.movement_time_s", "robot.choice_stiffness_N_m", "robot.body_stiffness_N_m"};
 
 }  // namespace dyadsim::analysis

@@ -78,6 +78,8 @@ constexpr RobotFitField kRobotFitFields[] = {
     {"movement_time_s", nullptr, &RobotFit::movement_time_s},
     {"start_time_mean_s", nullptr, &RobotFit::start_time_mean_s},
     {"start_time_sd_s", nullptr, &RobotFit::start_time_sd_s},
+    {"one_pairs", &RobotFit::one_pairs, nullptr},
+    {"one_extra_delay_s", nullptr, &RobotFit::one_extra_delay_s},
     {"choice_stiffness_N_m", nullptr, &RobotFit::choice_stiffness_N_m},
     {"alone_body_rms_m", nullptr, &RobotFit::alone_body_rms_m},
     {"body_rms_m", nullptr, &RobotFit::body_rms_m},

@@ -92,6 +92,7 @@ Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, in
     r.scenario.robot.body_stiffness_N_m = r.fit.body_stiffness_N_m;
     r.scenario.robot.start_time_mean_s = r.fit.start_time_mean_s;
     r.scenario.robot.start_time_sd_s = r.fit.start_time_sd_s;
+    r.scenario.robot.one_extra_delay_s = r.fit.one_extra_delay_s;
     r.scenario.validate();
   }
   const Experiment robot = run_experiment(r.scenario, scenarios::make_agents(r.scenario, o.agents, partner), jobs,

@@ -160,6 +160,22 @@ TEST(RobotFit, MovementTimeAndStartTimeOfMinimumJerkLeadersAreRecovered) {
   EXPECT_EQ(fit_robot(records, {}, sc, {}).n, 3);
 }
 
+TEST(RobotFit, TheLaterStartWithoutInformationIsHowMuchLaterUninformedPartnersCrossInHfopOne) {
+  // ONE choices: the informed leader reaches X_TH at s(u) = 0.3, u = 0.3898; the uninformed
+  // partner, dragged half as far, at s(u) = 0.6, u = 0.5537: (0.5537 − 0.3898)·T later.
+  scenarios::Scenario sc;
+  std::vector<ChoiceRecord> records;
+  for (double T : {0.5, 0.5, 0.5, 1.5}) records.push_back(min_jerk_leader(0.7, T));
+  RobotFit f = fit_robot(records, {}, sc, {});
+  EXPECT_EQ(f.one_pairs, 4);
+  EXPECT_NEAR(f.one_extra_delay_s, (0.5537 - 0.3898) * (3 * 0.5 + 1.5) / 4, 2 * kDt);
+  // Not ONE: no sample, and the scenario's value is kept.
+  for (ChoiceRecord& r : records) r.decision_type = DecisionType::kSame;
+  f = fit_robot(records, {}, sc, {});
+  EXPECT_EQ(f.one_pairs, 0);
+  EXPECT_EQ(f.one_extra_delay_s, sc.robot.one_extra_delay_s);
+}
+
 TEST(RobotFit, BodyStiffnessGivesTheRobotAloneTheHumansBodyError) {
   // The robot's BODY error falls as its stiffness rises (an impedance tracking the path
   // ahead), and the fit finds the stiffness at which it equals a given human error.

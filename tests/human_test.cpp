@@ -107,8 +107,8 @@ struct SubjectRun {
   std::string mode;
 };
 template <class Cursor, class Felt>
-SubjectRun run_subject(const HumanTraits& traits, Side told, int ticks, Cursor cursor, Felt felt) {
-  Human h(traits, HumanContext{.dt = kDt}, sim::Stream({.seed = 7, .purpose = sim::StreamPurpose::kTest}));
+SubjectRun run_subject(const HumanTraits& traits, Side told, int ticks, Cursor cursor, Felt felt, std::uint64_t seed = 7) {
+  Human h(traits, HumanContext{.dt = kDt}, sim::Stream({.seed = seed, .purpose = sim::StreamPurpose::kTest}));
   ForkScreen screen(told);
   SubjectRun r;
   for (int k = 1; k <= ticks; ++k) {
@@ -227,6 +227,27 @@ TEST(Human, WaitingItHoldsTheCentreInformedOrNot) {
     EXPECT_NEAR(r.force.back(), 0.0, 0.05);
     EXPECT_EQ(run_subject(tr, told, 1900, still, pulls(+1)).mode, "following");
   }
+}
+
+TEST(Human, WithoutInformationItTakesTheSideItsPartnerLeansToWhenItsOwnStartComes) {
+  // Uninformed, its own start 0.3 s after the CHOICE start. A partner leaning right (goal
+  // 2.4 mm off, under the initiative threshold, far over the estimate's posterior SD): at
+  // its start it goes right, whatever its coin. Nobody leaning: the coin, both sides.
+  HumanTraits tr = starting_at(0.3);
+  tr.uninformed_wait = 0.0;
+  auto lean_right = [](double t) { return t > 1.1 ? -0.6 : 0.0; };  // N: goal 0.6 / 250 = 2.4 mm
+  int right_leaning = 0, right_alone = 0;
+  const int seeds = 16;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const SubjectRun a = run_subject(tr, Side::kNone, 1500, still, lean_right, seed);
+    const SubjectRun b = run_subject(tr, Side::kNone, 1500, still, still, seed);
+    ASSERT_EQ(a.mode, "leading") << "seed " << seed;
+    right_leaning += a.force.back() > 0.0;
+    right_alone += b.force.back() > 0.0;
+  }
+  EXPECT_EQ(right_leaning, seeds);
+  EXPECT_GT(right_alone, 0);
+  EXPECT_LT(right_alone, seeds);
 }
 
 using test::short_scenario;
