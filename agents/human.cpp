@@ -58,14 +58,6 @@ void Human::begin_choice(double seen_cursor, const Screen& screen) {
   go(side_ != Side::kNone ? Cause::kChoiceAheadInformed : Cause::kChoiceAheadUninformed);
 }
 
-// Without information, at its own start time: the side the partner's estimated goal leans
-// to, when the estimate is off the centre line by more than twice its posterior SD (a
-// partner whose initiative is felt but not yet clear); otherwise either side (a fair coin).
-Side Human::uninformed_pick(double goal_off_centre) {
-  if (std::abs(goal_off_centre) > 2.0 * perception_.partner_goal_sd()) return side_of(goal_off_centre);
-  return coin(rng_);
-}
-
 // Waiting: the first to move decides.
 void Human::decide_initiative(double t, const Observation& obs) {
   // Partner initiative: its estimated goal has left the centre line, and goes beyond where
@@ -90,10 +82,19 @@ void Human::decide_initiative(double t, const Observation& obs) {
                                              : Cause::kPartnerInitiativeOtherSide;
     move_to(partner, t, obs, traits_.follow_time);
     go(cause);
+  } else if (t >= start_time_ && side_ != Side::kNone) {
+    move_to(side_, t, obs, traits_.movement_time);
+    go(Cause::kStartTime);
+  } else if (t >= start_time_ && std::abs(off_centre) > 2.0 * perception_.partner_goal_sd()) {
+    // Without information, at its own start time, it feels its partner lean to one side:
+    // the estimated goal is off the centre line by more than twice its posterior SD, short
+    // of an initiative but clear of the noise. That partner is moving off: the subject joins
+    // it as a follower, with its catch-up reach, and does not hold it back (below).
+    move_to(side_of(off_centre), t, obs, traits_.follow_time);
+    go(Cause::kPartnerLeaningUninformed);
   } else if (t >= start_time_) {
-    const bool informed = side_ != Side::kNone;
-    move_to(informed ? side_ : uninformed_pick(off_centre), t, obs, traits_.movement_time);
-    go(informed ? Cause::kStartTime : Cause::kUninformedOwnChoice);
+    move_to(coin(rng_), t, obs, traits_.movement_time);  // nothing felt: either side
+    go(Cause::kUninformedOwnChoice);
   }
 }
 
@@ -121,12 +122,14 @@ double Human::aim(double t, const Screen& screen) const {
     case HumanState::kFollowing:
     case HumanState::kDone:
       if (reach_ && !reach_->done(t)) {
-        // A follower goes with its partner: it aims at least as far as the partner's
-        // estimated goal (up to its branch), so it does not hold back a partner who is
-        // faster than its own catch-up reach (Takagi et al. 2017: partners move toward the
-        // goal they estimate for each other).
+        // Leading or following, it goes with a partner who goes its way: it aims at least
+        // as far as the partner's estimated goal (up to its branch), so it does not hold
+        // back a partner who is faster than its own reach (Takagi et al. 2017: partners
+        // move toward the goal they estimate for each other). A partner going the other
+        // way changes nothing here (the clamp at 0); that conflict is negotiate()'s. Once
+        // it has given way (done), it runs its catch-up reach as planned.
         const double x = reach_->at(t).position;
-        if (state_ != HumanState::kFollowing) return x;
+        if (state_ == HumanState::kDone) return x;
         const double partner = std::clamp(s * perception_.partner_goal_now(), 0.0, ctx_.x_max);
         return s * std::max(s * x, partner);
       }

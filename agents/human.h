@@ -18,9 +18,10 @@
 //   with a quicker catch-up reach (follow_time) and does not hold the partner back.
 //   Otherwise, at its start time, it leads toward its side with a minimum-jerk movement
 //   (Flash & Hogan 1985). Without information (ONE) it waits longer, holding the centre
-//   while it watches for the partner's initiative, then picks the side the partner's
-//   estimated goal leans to if the estimate is clear of the centre by two posterior SDs,
-//   either side otherwise. When both have
+//   while it watches for the partner's initiative; at its start time it follows a partner
+//   it feels leaning to one side (the estimate clear of the centre by two posterior SDs),
+//   and otherwise leads to either side. Leading or following, it does not hold back a
+//   partner who goes its way faster than itself. When both have
 //   started toward opposite sides it persists, or yields when the force it must push
 //   with stays above its yield force for its yield time (its assertiveness).
 //   ALONE: the initiative process is the dyad's. A subject told it is alone has nobody to
@@ -100,7 +101,6 @@ class Human : public Agent {
   void go(Cause cause);
   void begin_choice(double seen_cursor, const Screen& screen);
   void decide_initiative(double t, const Observation& obs);
-  Side uninformed_pick(double goal_off_centre);
   void negotiate(double t, const HumanPerception::Percept& seen, const Observation& obs);
   void move_to(Side side, double t, const Observation& obs, double duration);
   double aim(double t, const Screen& screen) const;        // m, the intended position

@@ -9,12 +9,13 @@ namespace {
 using S = HumanState;
 using C = Cause;
 
-constexpr std::array<HumanTransition, 15> kTable{{
+constexpr std::array<HumanTransition, 16> kTable{{
     {S::kTrack, S::kWaiting, C::kChoiceAheadInformed},
     {S::kTrack, S::kWaiting, C::kChoiceAheadUninformed},
     {S::kTrack, S::kTrackingBranch, C::kAloneInformed},
     {S::kTrack, S::kTrackingBranch, C::kAloneUninformed},
     {S::kWaiting, S::kFollowing, C::kPartnerInitiativeUninformed},
+    {S::kWaiting, S::kFollowing, C::kPartnerLeaningUninformed},
     {S::kWaiting, S::kFollowing, C::kPartnerInitiativeOwnSide},
     {S::kWaiting, S::kFollowing, C::kPartnerInitiativeOtherSide},
     {S::kWaiting, S::kLeading, C::kStartTime},

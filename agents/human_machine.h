@@ -4,6 +4,7 @@
 //   track ──choice ahead (informed / no information)──► waiting
 //   track ──alone (informed / no information)─────────► tracking branch
 //   waiting ──partner initiative (no information / own side / other side)──► following
+//   waiting ──no information: partner leaning (at its start time)──────────► following
 //   waiting ──start time / no information: own choice─► leading
 //   leading, following ──yielded under force──► done
 //   leading / following / done / tracking branch ──choice over──► track

@@ -17,6 +17,7 @@ std::string_view to_string(Cause c) {
     case Cause::kPartnerInitiativeUninformed: return "partner initiative, no information";
     case Cause::kPartnerInitiativeOwnSide: return "partner initiative, own side";
     case Cause::kPartnerInitiativeOtherSide: return "partner initiative against own side: gives way";
+    case Cause::kPartnerLeaningUninformed: return "no information: partner leaning";
     case Cause::kUninformedOwnChoice: return "no information: own choice";
     case Cause::kYieldedUnderForce: return "yielded under force";
   }

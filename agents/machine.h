@@ -30,6 +30,7 @@ enum class Cause {
   kPartnerInitiativeUninformed,  // the partner's estimated goal left the centre; it had no side
   kPartnerInitiativeOwnSide,     // ... toward its own side
   kPartnerInitiativeOtherSide,   // ... toward the other side: it gives way
+  kPartnerLeaningUninformed,     // no information: at its start time it feels the partner lean to a side
   kUninformedOwnChoice,          // no information, nobody moved: at its start time it picks a side
   kYieldedUnderForce,            // conflict: pushed hard for its yield time, the cursor not coming
 };

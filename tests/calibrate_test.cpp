@@ -23,7 +23,9 @@ std::filesystem::path write_temp(const std::string& name, const std::string& tex
 
 std::string load_error(const std::string& text) {
   try {
-    load_calibration_spec(write_temp("dyadsim_cal_test.yaml", text));
+    // A file per test: ctest -j runs this file's tests in parallel processes.
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    load_calibration_spec(write_temp("dyadsim_cal_test_" + test + ".yaml", text));
   } catch (const std::invalid_argument& e) {
     return e.what();
   }

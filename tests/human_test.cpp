@@ -229,25 +229,49 @@ TEST(Human, WaitingItHoldsTheCentreInformedOrNot) {
   }
 }
 
-TEST(Human, WithoutInformationItTakesTheSideItsPartnerLeansToWhenItsOwnStartComes) {
+TEST(Human, WithoutInformationItFollowsAPartnerItFeelsLeaningWhenItsOwnStartComes) {
   // Uninformed, its own start 0.3 s after the CHOICE start. A partner leaning right (goal
   // 2.4 mm off, under the initiative threshold, far over the estimate's posterior SD): at
-  // its start it goes right, whatever its coin. Nobody leaning: the coin, both sides.
+  // its start it follows it right, whatever its coin. Nobody leaning: it leads, by the
+  // coin, to both sides (but for the odd false alarm of the 2-SD test on the felt noise).
   HumanTraits tr = starting_at(0.3);
   tr.uninformed_wait = 0.0;
   auto lean_right = [](double t) { return t > 1.1 ? -0.6 : 0.0; };  // N: goal 0.6 / 250 = 2.4 mm
-  int right_leaning = 0, right_alone = 0;
+  int right_leaning = 0, right_alone = 0, led_alone = 0;
   const int seeds = 16;
   for (int seed = 1; seed <= seeds; ++seed) {
     const SubjectRun a = run_subject(tr, Side::kNone, 1500, still, lean_right, seed);
     const SubjectRun b = run_subject(tr, Side::kNone, 1500, still, still, seed);
-    ASSERT_EQ(a.mode, "leading") << "seed " << seed;
+    ASSERT_EQ(a.mode, "following") << "seed " << seed;
+    led_alone += b.mode == "leading";
     right_leaning += a.force.back() > 0.0;
     right_alone += b.force.back() > 0.0;
   }
+  EXPECT_GE(led_alone, seeds * 3 / 4);
   EXPECT_EQ(right_leaning, seeds);
   EXPECT_GT(right_alone, 0);
   EXPECT_LT(right_alone, seeds);
+}
+
+TEST(Human, LeadingItDoesNotHoldBackAPartnerGoingItsWayFaster) {
+  // Told "right", its own reach starts 0.45 s after the CHOICE start (1.45 s); from 1.46 s
+  // a partner pulls on the still handle with 2 N, toward the right (its estimated goal then
+  // 2 N / 250 N/m = 8 mm right, ahead of the subject's young reach) or toward the left.
+  // Going its way, the subject pushes harder right than with nobody pulling: it aims at
+  // the partner's goal. Going the other way, the pull changes nothing it does (the
+  // conflict is the yield rule's, later): its force is the same, bit for bit.
+  const HumanTraits tr = starting_at(0.45);
+  auto pull = [](int side) { return [side](double t) { return t > 1.46 ? -2.0 * side : 0.0; }; };
+  const SubjectRun none = run_subject(tr, Side::kRight, 1700, still, still);
+  const SubjectRun with = run_subject(tr, Side::kRight, 1700, still, pull(+1));
+  const SubjectRun against = run_subject(tr, Side::kRight, 1700, still, pull(-1));
+  ASSERT_EQ(none.modes[1460], "leading");
+  ASSERT_EQ(with.modes[1460], "leading");
+  double more = 0.0;
+  for (int k = 1580; k < 1620; ++k) more += (with.force[k] - none.force[k]) / 40.0;
+  EXPECT_GT(more, 0.3);  // N
+  EXPECT_EQ(against.force, none.force);
+  EXPECT_EQ(against.mode, "leading");
 }
 
 using test::short_scenario;
