@@ -208,14 +208,25 @@ void assign(Scenario& s, std::string_view key, const YAML::Node& node, const Whe
   });
 }
 
-std::string emit(double v) { return format_number(v); }
-std::string emit(bool v) { return v ? "true" : "false"; }
-std::string emit(std::integral auto v) { return std::to_string(v); }
-std::string emit(DecisionScheme d) { return std::string(to_string(d)); }
-std::string list_text(const std::array<double, 3>& w) {
-  return "[" + format_number(w[0]) + ", " + format_number(w[1]) + ", " + format_number(w[2]) + "]";
+// ---- Writing (to_yaml, to_text) ----------------------------------------------------
+// One value as a YAML node. A double goes in as format_number's text, the shortest that
+// reads back to it: the Emitter's own would be 17 digits (0.1 as 0.10000000000000001).
+void emit(YAML::Emitter& out, double v) { out << format_number(v); }
+void emit(YAML::Emitter& out, bool v) { out << v; }  // true, false
+void emit(YAML::Emitter& out, std::integral auto v) { out << v; }
+void emit(YAML::Emitter& out, DecisionScheme d) { out << std::string(to_string(d)); }
+void emit(YAML::Emitter& out, const std::string& name) { out << name; }
+void emit(YAML::Emitter& out, const std::array<double, 3>& w) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (double v : w) emit(out, v);
+  out << YAML::EndSeq;
 }
-std::string emit(const std::array<double, 3>& w) { return list_text(w) + "  # SAME, ONE, OPPO"; }
+
+// The Emitter's text; an Emitter error here is a bug of the writer, not bad input.
+std::string emitted(const YAML::Emitter& out) {
+  if (!out.good()) throw std::logic_error("scenario YAML writer: " + out.GetLastError());
+  return out.c_str();
+}
 
 // ---- Documents -----------------------------------------------------------------------
 
@@ -433,9 +444,11 @@ double get_number(const Scenario& scenario, std::string_view key, std::string_vi
 }
 
 std::string to_yaml(const Scenario& scenario) {
-  std::string out =
-      "# dyadsim scenario, fully resolved (struct defaults <- scenario file <- --set): every key.\n";
-  std::vector<std::string> open;  // the maps holding the previous key (keys are temporaries)
+  YAML::Emitter out;
+  out.SetIndent(2);
+  out << YAML::Comment("dyadsim scenario, fully resolved (struct defaults <- scenario file <- --set): every key.")
+      << YAML::BeginMap;
+  std::vector<std::string> open;  // the maps holding the previous key
   visit_fields(scenario, [&](std::string_view key, const sim::FieldSpec&, const auto& value) {
     std::vector<std::string> parts;  // "rig", "handle", "sector_radius"
     for (std::size_t start = 0, dot = 0; dot != std::string_view::npos; start = dot + 1) {
@@ -446,26 +459,28 @@ std::string to_yaml(const Scenario& scenario) {
     parts.pop_back();
     std::size_t common = 0;
     while (common < open.size() && common < parts.size() && open[common] == parts[common]) ++common;
-    if (common == 0 && !parts.empty()) out += '\n';  // a blank line before each section
-    for (std::size_t d = common; d < parts.size(); ++d)
-      out += std::string(2 * d, ' ') + std::string(parts[d]) + ":\n";
-    out += std::string(2 * parts.size(), ' ') + std::string(leaf) + ": " + emit(value) + "\n";
+    for (std::size_t d = open.size(); d > common; --d) out << YAML::EndMap;
+    // A blank line before each section. The Emitter ends a line only when the next node
+    // begins, so the first Newline ends the previous key's line, the second is blank.
+    if (common == 0 && !parts.empty()) out << YAML::Newline << YAML::Newline;
+    for (std::size_t d = common; d < parts.size(); ++d) out << YAML::Key << parts[d] << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << leaf << YAML::Value;
+    emit(out, value);
+    if constexpr (std::is_same_v<std::decay_t<decltype(value)>, std::array<double, 3>>)
+      out << YAML::Comment("SAME, ONE, OPPO");
     open = std::move(parts);
   });
-  return out;
+  for (std::size_t d = 0; d <= open.size(); ++d) out << YAML::EndMap;  // and the top level
+  out << YAML::Newline;  // the last line's end
+  return emitted(out);
 }
 
 std::vector<std::string> scenario_keys() { return schema().keys; }
 
 std::string to_text(const ScenarioValue& value) {
-  return std::visit(
-      [](const auto& v) -> std::string {
-        using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, std::string>) return v;
-        else if constexpr (std::is_same_v<T, std::array<double, 3>>) return list_text(v);
-        else return emit(v);
-      },
-      value);
+  YAML::Emitter out;
+  std::visit([&](const auto& v) { emit(out, v); }, value);
+  return emitted(out);
 }
 
 }  // namespace dyadsim::scenarios

@@ -17,7 +17,8 @@
 // (ScenarioError::violation: key, value, rule).
 //
 // to_yaml writes the fully resolved scenario (every field) so that a run can save it
-// beside its results; loading that text gives back the same scenario bit for bit.
+// beside its results; loading that text gives back the same scenario bit for bit. It is
+// written by yaml-cpp's YAML::Emitter, every real as format_number's shortest text.
 #pragma once
 
 #include <array>

@@ -22,6 +22,7 @@ namespace dyadsim::scenarios {
 namespace {
 
 using testing::HasSubstr;
+using testing::Not;
 using testing::ThrowsMessage;
 
 // Constants, in one place.
@@ -264,8 +265,20 @@ TEST(Scenario, SmokeAndRegressCommentsGiveTheirBodyDuration) {
   EXPECT_NEAR(regress.task.body_duration(), 3.11, 0.005);
 }
 
+// odd_scenario() with the extremes a double can take where the ranges allow them.
+Scenario extreme_scenario() {
+  Scenario s = odd_scenario();
+  s.control.coupling.pid.kp = std::numeric_limits<double>::max();         // 1.7976931348623157e+308
+  s.control.coupling.pid.output_limit = kInf;
+  s.rig.handle.viscous_friction = std::numeric_limits<double>::min();   // 2.2250738585072014e-308
+  s.task.body_amplitude = 0.0;
+  s.task.decision_weights = {-0.0, 1e-300, 1e300};
+  s.task.decision_scheme = DecisionScheme::kBalanced;  // odd_scenario has the other name
+  return s;
+}
+
 TEST(Scenario, ResolvedYamlRoundTripsExactly) {
-  for (Scenario s : {Scenario{}, odd_scenario(), load_scenario_file(kScenarioDir / "paper.yaml")}) {
+  for (Scenario s : {Scenario{}, odd_scenario(), extreme_scenario(), load_scenario_file(kScenarioDir / "paper.yaml")}) {
     apply_override(s, "task.red_above=0.30000000000000004");  // 0.1 + 0.2 needs 17 digits
     EXPECT_EQ(s.task.red_above, kOdd);
     const std::string text = to_yaml(s);
@@ -282,14 +295,25 @@ TEST(Scenario, ResolvedYamlListsEveryKeyNested) {
   EXPECT_THAT(text, HasSubstr("\nrig:\n  handle:\n    handle_radius: 0.30000000000000004\n"));
   EXPECT_THAT(text, HasSubstr("\ncoupling:\n  pid:\n"));
   EXPECT_THAT(text, HasSubstr("    integral_limit: .inf\n"));
-  EXPECT_THAT(text, HasSubstr("  decision_weights: [0.1, 0.2, 0.7]"));
+  EXPECT_THAT(text, HasSubstr("\n  decision_weights: [0.1, 0.2, 0.7]  # SAME, ONE, OPPO\n"));
   EXPECT_THAT(text, HasSubstr("  decision_scheme: independent\n"));
   EXPECT_THAT(text, HasSubstr("seed: 18446744073709551615\n"));
-  std::size_t leaves = 0;  // lines "name: value"
+  // The layout YAML::Emitter is set up for: one blank line before each of the 7 sections
+  // and nowhere else, no quotes (every number plain), no trailing spaces, a final newline.
+  std::size_t leaves = 0, blanks = 0;  // lines "name: value"; empty lines
   std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
+  for (std::string line, previous = "#"; std::getline(in, line); previous = line) {
     if (!line.empty() && line[0] != '#' && line.back() != ':') ++leaves;
+    if (line.empty()) ++blanks;
+    if (previous.empty()) {
+      EXPECT_TRUE(!line.empty() && line[0] != ' ' && line.back() == ':') << "after a blank line: " << line;
+    }
+  }
   EXPECT_EQ(leaves, kKeyCount);
+  EXPECT_EQ(blanks, 7u);
+  EXPECT_EQ(text.back(), '\n');
+  for (const std::string& t : {text, to_yaml(extreme_scenario())})
+    for (const char* bad : {"\"", "'", " \n"}) EXPECT_THAT(t, Not(HasSubstr(bad)));
 }
 
 TEST(Scenario, LayersApplyInOrder) {
