@@ -21,7 +21,7 @@ enum class Cause {
   kForkAhead,                 // the CHOICE starts: a fork is the CHOICE's straight part ahead
   kHumanInitiativeSameSide,   // the cursor left its CHOICE-start position toward the robot's side
   kHumanInitiativeOtherSide,  // ... toward the other side
-  kForceHeld,                 // the force condition held for hold_time_s: take the other side
+  kForceHeld,                 // the force condition held for hold_time: take the other side
   // The synthetic human (agents/human.h).
   kChoiceAheadInformed,          // the CHOICE starts and its screen highlights a branch
   kChoiceAheadUninformed,        // ... and highlights none

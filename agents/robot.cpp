@@ -16,7 +16,7 @@ namespace {
 constexpr double kVelocityStep = 1e-3;  // s
 // Rows are scanned this far apart when reading the branches off the screen.
 constexpr double kRowStep = 0.01;  // s
-// Slack on "held for hold_time_s" against the rounding of tick times.
+// Slack on "held for hold_time" against the rounding of tick times.
 constexpr double kTimeSlack = 1e-9;  // s
 
 std::string shortest(double v) {
@@ -34,23 +34,23 @@ void require(bool ok, const char* field, double value, const char* what) {
 
 void RobotParams::validate() const {
   const auto fin = [](double v) { return std::isfinite(v); };
-  require(fin(force_threshold_N) && force_threshold_N > 0, "force_threshold_N", force_threshold_N, "finite and > 0");
-  require(fin(hold_time_s) && hold_time_s >= 0, "hold_time_s", hold_time_s, "finite and >= 0");
+  require(fin(force_threshold) && force_threshold > 0, "force_threshold", force_threshold, "finite and > 0");
+  require(fin(hold_time) && hold_time >= 0, "hold_time", hold_time, "finite and >= 0");
   require(fin(initiative_fraction) && initiative_fraction > 0 && initiative_fraction <= 1, "initiative_fraction",
           initiative_fraction, "in (0, 1]");
-  require(fin(start_time_mean_s) && start_time_mean_s >= 0, "start_time_mean_s", start_time_mean_s,
+  require(fin(start_mean) && start_mean >= 0, "start_mean", start_mean,
           "finite and >= 0");
-  require(fin(start_time_sd_s) && start_time_sd_s >= 0, "start_time_sd_s", start_time_sd_s, "finite and >= 0");
-  require(fin(one_extra_delay_s) && one_extra_delay_s >= 0, "one_extra_delay_s", one_extra_delay_s,
+  require(fin(start_sd) && start_sd >= 0, "start_sd", start_sd, "finite and >= 0");
+  require(fin(uninformed_wait) && uninformed_wait >= 0, "uninformed_wait", uninformed_wait,
           "finite and >= 0");
-  require(fin(movement_time_s) && movement_time_s > 0, "movement_time_s", movement_time_s, "finite and > 0");
-  require(fin(body_stiffness_N_m) && body_stiffness_N_m > 0 && body_stiffness_N_m <= 5000, "body_stiffness_N_m",
-          body_stiffness_N_m, "in (0, 5000]");
-  require(fin(choice_stiffness_N_m) && choice_stiffness_N_m > 0 && choice_stiffness_N_m <= 5000,
-          "choice_stiffness_N_m", choice_stiffness_N_m, "in (0, 5000]");
-  require(fin(damping_N_s_m) && damping_N_s_m >= 0 && damping_N_s_m <= 15, "damping_N_s_m", damping_N_s_m,
+  require(fin(movement_time) && movement_time > 0, "movement_time", movement_time, "finite and > 0");
+  require(fin(body_stiffness) && body_stiffness > 0 && body_stiffness <= 5000, "body_stiffness",
+          body_stiffness, "in (0, 5000]");
+  require(fin(choice_stiffness) && choice_stiffness > 0 && choice_stiffness <= 5000,
+          "choice_stiffness", choice_stiffness, "in (0, 5000]");
+  require(fin(damping) && damping >= 0 && damping <= 15, "damping", damping,
           "in [0, 15]");
-  require(fin(lead_s) && lead_s >= 0 && lead_s <= 1, "lead_s", lead_s, "in [0, 1]");
+  require(fin(lead) && lead >= 0 && lead <= 1, "lead", lead, "in [0, 1]");
 }
 
 Robot::Robot(const RobotParams& p, sim::Stream rng) : p_(p), rng_(rng) { p_.validate(); }
@@ -80,8 +80,8 @@ double Robot::act(const Observation& obs) {
   // for its start) it holds the path with the lowered BODY gains, so that a human who
   // takes the initiative can move it (docs/robot.md).
   const bool moving = state_ != RobotState::kBody && choice_->traj;
-  const double k = moving ? p_.choice_stiffness_N_m : p_.body_stiffness_N_m;
-  return controllers::impedance_force({.stiffness = k, .damping = p_.damping_N_s_m}, desired_, v_desired,
+  const double k = moving ? p_.choice_stiffness : p_.body_stiffness;
+  return controllers::impedance_force({.stiffness = k, .damping = p_.damping}, desired_, v_desired,
                                       obs.hand_position, obs.hand_velocity);
 }
 
@@ -107,13 +107,13 @@ void Robot::begin_choice(const Observation& obs) {
     c.right = std::max(c.right, row.right);
     if (highlight == Side::kNone) highlight = screen.highlight(t);
   }
-  double delay = std::max(0.0, rng_.normal(p_.start_time_mean_s, p_.start_time_sd_s));
+  double delay = std::max(0.0, rng_.normal(p_.start_mean, p_.start_sd));
   c.informed = highlight != Side::kNone;
   if (c.informed) {
     c.side = highlight;
   } else {
     c.side = rng_.bernoulli(0.5) ? Side::kRight : Side::kLeft;
-    delay += p_.one_extra_delay_s;
+    delay += p_.uninformed_wait;
   }
   c.move_time = c.start + delay;
   choice_ = c;
@@ -122,12 +122,12 @@ void Robot::begin_choice(const Observation& obs) {
 
 void Robot::plan(double from, Side side, double t0) {
   choice_->side = side;
-  choice_->traj = controllers::min_jerk_from(from, branch(side), t0, p_.movement_time_s);
+  choice_->traj = controllers::min_jerk_from(from, branch(side), t0, p_.movement_time);
 }
 
 bool Robot::force_condition(double force) const {
-  if (!p_.force_opposing_only) return std::abs(force) > p_.force_threshold_N;
-  return force * sign(choice_->side) > p_.force_threshold_N;
+  if (!p_.force_opposing_only) return std::abs(force) > p_.force_threshold;
+  return force * sign(choice_->side) > p_.force_threshold;
 }
 
 void Robot::update_choice(const Observation& obs) {
@@ -140,7 +140,7 @@ void Robot::update_choice(const Observation& obs) {
     go(RobotCause::kChoiceOver);
     return;
   }
-  const PathSample ahead = screen.path(t + p_.lead_s);
+  const PathSample ahead = screen.path(t + p_.lead);
   if (ahead.forked && ahead.right - ahead.left >= (c.right - c.left) * (1.0 - 1e-6)) c.hold_seen = true;
 
   if (state_ == RobotState::kWaiting) {
@@ -172,22 +172,22 @@ void Robot::update_choice(const Observation& obs) {
     return;
   }
   if (!c.force_since) c.force_since = t;
-  if (t - *c.force_since >= p_.hold_time_s - kTimeSlack) {
+  if (t - *c.force_since >= p_.hold_time - kTimeSlack) {
     plan(obs.hand_position, other(c.side), t);
     c.force_since.reset();
     go(RobotCause::kForceHeld);
   }
 }
 
-// The impedance set point at t. BODY and waiting: the path lead_s ahead. Moving: its
+// The impedance set point at t. BODY and waiting: the path `lead` ahead. Moving: its
 // trajectory, scaled toward the centre line by the branch gap ahead once the branches
 // have been seen at full gap, so that it follows the merge back.
 double Robot::desired_at(const Screen& screen, double t) const {
-  const PathSample ahead = screen.path(t + p_.lead_s);
+  const PathSample ahead = screen.path(t + p_.lead);
   if (state_ == RobotState::kBody || !choice_->traj) return ahead.centre;
   const Choice& c = *choice_;
   double gap = 1.0;
-  if (!ahead.forked && t + p_.lead_s > c.fork)
+  if (!ahead.forked && t + p_.lead > c.fork)
     gap = 0.0;
   else if (ahead.forked && c.hold_seen && c.right > c.left)
     gap = std::clamp((ahead.right - ahead.left) / (c.right - c.left), 0.0, 1.0);

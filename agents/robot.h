@@ -7,24 +7,24 @@
 // handle, the cursor, and the force through its handle. The partner's handle is never an
 // input; the robot could only infer it from cursor and own handle.
 //
-//  - BODY: it follows the path (previewed lead_s ahead) through an impedance of lowered
+//  - BODY: it follows the path (previewed `lead` ahead) through an impedance of lowered
 //    stiffness, not to feel "too perfect to be human".
 //  - CHOICE starts when a fork is the CHOICE's straight part ahead (1 s; the screen's
 //    choice_geometry, from the task). The
-//    robot draws its movement start, N(start_time_mean_s, start_time_sd_s) clamped at 0,
+//    robot draws its movement start, N(start_mean, start_sd) clamped at 0,
 //    from the CHOICE start; its side is its highlight, or (ONE, uninformed) a fair coin
-//    with one_extra_delay_s added to the start. It waits, holding the path with its
+//    with uninformed_wait added to the start. It waits, holding the path with its
 //    BODY gains (a human can move it); its CHOICE gains drive its movement.
 //  - Human initiative: if, before its start, the cursor leaves its CHOICE-start position by
 //    more than initiative_fraction of the distance to the branch it heads for, the robot
 //    becomes a follower. Same side: its plan is unchanged (it still starts at its drawn
 //    time). Other side: it plans at once a minimum-jerk movement to the human's side.
 //  - Otherwise at its start time it becomes the leader and starts its minimum-jerk movement
-//    (movement_time_s) from where its handle is to its branch.
-//  - Leader or follower: when the force condition holds for hold_time_s without a break
+//    (movement_time) from where its handle is to its branch.
+//  - Leader or follower: when the force condition holds for hold_time without a break
 //    it takes the other side (re-planned from where its handle is, at once) and is a
 //    follower; the timer restarts after each switch. The force condition is
-//    |F| > force_threshold_N, or, with force_opposing_only (default), F pushing toward
+//    |F| > force_threshold, or, with force_opposing_only (default), F pushing toward
 //    its own target by more than the threshold, i.e. the partner holding it back (see
 //    docs/robot.md for why).
 //  - After the fork (the path under the cursor no longer forked), back to BODY. While the
@@ -45,25 +45,31 @@
 
 namespace dyadsim::agents {
 
-// Scenario section `robot`; names carry their units and are addressed by sweep scripts
-// (robot.force_threshold_N...). Units, ranges and sources: visit_fields below.
+// Scenario section `robot` (robot.force_threshold...), SI units, in the humans' vocabulary
+// (agents/human.h, HumanTraits) where a trait means the same; units, ranges and sources:
+// visit_fields below. Where the two differ (docs/robot.md, "Parameters"):
+//  - start_mean, start_sd: both from the CHOICE start, the draw clamped at 0 (a human's at 0.05 s);
+//  - movement_time: every movement of the robot, also when it follows (a human joining
+//    its partner reaches in follow_time instead);
+//  - force_threshold, hold_time: the paper's switch rule; a human's yield_force and yield_time
+//    count only while the cursor does not come its way, and it gives way once.
 struct RobotParams {
-  double force_threshold_N = 0.7;     // F_threshold
-  double hold_time_s = 0.2;           // ΔT_th, the force condition held without a break
+  double force_threshold = 0.7;       // N, F_threshold
+  double hold_time = 0.2;             // s, ΔT_th, the force condition held without a break
   double initiative_fraction = 0.3;   // human initiative = cursor moved by this fraction
                                       // of the distance from its CHOICE-start position to the branch
   // Movement start from the CHOICE start ~ N(mean, sd), clamped at 0 (paper: fitted to the
   // human data). Placeholders (a plausible human start) until fitted from simulated HFOP leaders.
-  double start_time_mean_s = 0.75;
-  double start_time_sd_s = 0.15;
-  double one_extra_delay_s = 0.3;     // later start when uninformed
-  double movement_time_s = 0.6;       // min-jerk duration
+  double start_mean = 0.75;           // s
+  double start_sd = 0.15;             // s
+  double uninformed_wait = 0.3;       // s, later start when uninformed
+  double movement_time = 0.6;         // s, min-jerk duration
   // Gains: the default rig stays clean over the whole ranges (measured, docs/robot.md);
   // damping is the limit: ≥ 30 N·s/m diverges (≈ 2 m/dt on the 14 g handle).
-  double body_stiffness_N_m = 150.0;    // BODY tracking, lowered
-  double choice_stiffness_N_m = 400.0;  // CHOICE tracking and movements
-  double damping_N_s_m = 3.0;           // both phases
-  double lead_s = 0.1;                  // aims at the path this far ahead (preview)
+  double body_stiffness = 150.0;      // N/m, BODY tracking, lowered
+  double choice_stiffness = 400.0;    // N/m, CHOICE tracking and movements
+  double damping = 3.0;               // N·s/m, both phases
+  double lead = 0.1;                  // s, aims at the path this far ahead (preview)
   // true: only a force pushing toward the robot's own target (the partner resisting) counts;
   // false: |F| of either sign, the paper's wording taken literally.
   bool force_opposing_only = true;
@@ -78,23 +84,22 @@ template <sim::params_of<RobotParams> P, class V>
 void visit_fields(P& p, V&& v) {
   using sim::Range;
   constexpr std::string_view kFitted = "fitted: the simulated HFOP leaders' crossing times (docs/robot.md)";
-  v("force_threshold_N", {"N", Range::above(0.0), "paper: F_threshold"}, p.force_threshold_N);
-  v("hold_time_s", {"s", Range::at_least(0.0), "paper: ΔT_th"}, p.hold_time_s);
+  v("force_threshold", {"N", Range::above(0.0), "paper: F_threshold"}, p.force_threshold);
+  v("hold_time", {"s", Range::at_least(0.0), "paper: ΔT_th"}, p.hold_time);
   v("initiative_fraction", {"", Range::left_open(0.0, 1.0), "paper: 30 % of the way to the branch",
                             "= analysis.initiative_fraction"},
     p.initiative_fraction);
-  v("start_time_mean_s", {"s", Range::at_least(0.0), kFitted}, p.start_time_mean_s);
-  v("start_time_sd_s", {"s", Range::at_least(0.0), kFitted}, p.start_time_sd_s);
-  v("one_extra_delay_s", {"s", Range::at_least(0.0), "paper: a greater starting time when uninformed; fitted from the humans (robot_fit.h), placeholder until then"},
-    p.one_extra_delay_s);
-  v("movement_time_s", {"s", Range::above(0.0), "fitted: the HFOP leaders' median reach (docs/robot.md); default ours"}, p.movement_time_s);
-  v("body_stiffness_N_m", {"N/m", Range::left_open(0.0, 5000.0), "fitted: the robot alone tracks BODY with the humans' ALONE error (paper: lowered, not too perfect)"},
-    p.body_stiffness_N_m);
-  v("choice_stiffness_N_m", {"N/m", Range::left_open(0.0, 5000.0), "fitted: the population's mean finger stiffness (docs/robot.md)"},
-    p.choice_stiffness_N_m);
-  v("damping_N_s_m", {"N·s/m", Range::closed(0.0, 15.0), "ours: clean on the default rig (measured)"},
-    p.damping_N_s_m);
-  v("lead_s", {"s", Range::closed(0.0, 1.0), "ours: preview of the path ahead"}, p.lead_s);
+  v("start_mean", {"s", Range::at_least(0.0), kFitted}, p.start_mean);
+  v("start_sd", {"s", Range::at_least(0.0), kFitted}, p.start_sd);
+  v("uninformed_wait", {"s", Range::at_least(0.0), "paper: a greater starting time when uninformed; fitted from the humans (robot_fit.h), placeholder until then"},
+    p.uninformed_wait);
+  v("movement_time", {"s", Range::above(0.0), "fitted: the HFOP leaders' median reach (docs/robot.md); default ours"}, p.movement_time);
+  v("body_stiffness", {"N/m", Range::left_open(0.0, 5000.0), "fitted: the robot alone tracks BODY with the humans' ALONE error (paper: lowered, not too perfect)"},
+    p.body_stiffness);
+  v("choice_stiffness", {"N/m", Range::left_open(0.0, 5000.0), "fitted: the population's mean finger stiffness (docs/robot.md)"},
+    p.choice_stiffness);
+  v("damping", {"N·s/m", Range::closed(0.0, 15.0), "ours: clean on the default rig (measured)"}, p.damping);
+  v("lead", {"s", Range::closed(0.0, 1.0), "ours: preview of the path ahead"}, p.lead);
   v("force_opposing_only", {"", {}, "ours: false is the paper's |F| literally (docs/robot.md)"}, p.force_opposing_only);
 }
 

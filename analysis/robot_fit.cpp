@@ -87,12 +87,12 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
   // The paper's "starting time" is the crossing of X_TH (its Fig. of the First Crossing
   // parameter), and its robot's trajectory starts at a time drawn "based on the average and
   // standard deviation of the human behavior data": the leaders' crossing times, as they are.
-  f.start_time_mean_s = f.leader_mean_s;
-  f.start_time_sd_s = f.leader_sd_s;
+  f.start_mean_s = f.leader_mean_s;
+  f.start_sd_s = f.leader_sd_s;
   f.one_pairs = static_cast<int>(one_later.size());
-  f.one_extra_delay_s = f.one_pairs >= 2 ? std::max(0.0, summarize(one_later).mean) : sc.robot.one_extra_delay_s;
+  f.uninformed_wait_s = f.one_pairs >= 2 ? std::max(0.0, summarize(one_later).mean) : sc.robot.uninformed_wait;
   f.choice_stiffness_N_m = sc.humans["stiffness"].mean;
-  f.body_stiffness_N_m = sc.robot.body_stiffness_N_m;
+  f.body_stiffness_N_m = sc.robot.body_stiffness;
   if (!alone_body_rms.empty()) {
     f.alone_body_rms_m = summarize(alone_body_rms).mean;
     f.body_stiffness_N_m = fit_body_stiffness(robot_body_rms, f.alone_body_rms_m);

@@ -30,14 +30,16 @@ namespace dyadsim::analysis {
 //  - CHOICE stiffness: the humans' (the population's mean finger stiffness). The paper's
 //    robot is "designed to model human"; an impedance stiffer than its partner's would hold
 //    an initiating human back until it gives up, one softer would be dragged around.
+// The fitted values are named as summary.json's robot_fit has them: the robot.* key they set
+// and its unit (docs/data.md).
 struct RobotFit {
   int n = 0;                         // leaders the start time came from
   double leader_mean_s = 0.0, leader_sd_s = 0.0;
   int reaches = 0;                   // leaders the movement time came from
   double movement_time_s = 0.0;      // the robot's fitted movement time
-  double start_time_mean_s = 0.0, start_time_sd_s = 0.0;  // the robot's fitted parameters
+  double start_mean_s = 0.0, start_sd_s = 0.0;  // the robot's fitted start
   int one_pairs = 0;                 // HFOP ONE choices the later start came from
-  double one_extra_delay_s = 0.0;
+  double uninformed_wait_s = 0.0;    // its later start when uninformed
   double choice_stiffness_N_m = 0.0;
   double alone_body_rms_m = 0.0;     // the humans' ALONE BODY error, the target
   double body_rms_m = 0.0;           // the robot's, at the fitted stiffness
@@ -45,7 +47,7 @@ struct RobotFit {
 };
 // The robot alone's BODY error (m) at a BODY stiffness (N/m), run by experiment/robot_probe.h:
 // the analysis runs no trial.
-using BodyProbe = std::function<double(double body_stiffness_N_m)>;
+using BodyProbe = std::function<double(double body_stiffness)>;
 // `alone_body_rms`: Experiment::alone_body_rms of the human phase (empty: the BODY
 // stiffness is kept, and `robot_body_rms` is not called).
 RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<double>& alone_body_rms,
@@ -56,7 +58,7 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
 std::vector<double> body_tracking_rms(const scenarios::TrialLog& log);
 // The robot.* keys the fit sets: a sweep over one of them would be overwritten in every cell.
 inline constexpr std::array<std::string_view, 6> kRobotFittedKeys = {
-    "robot.start_time_mean_s",    "robot.start_time_sd_s",      "robot.one_extra_delay_s",
-    "robot.movement_time_s", "robot.choice_stiffness_N_m", "robot.body_stiffness_N_m"};
+    "robot.start_mean",    "robot.start_sd",         "robot.uninformed_wait",
+    "robot.movement_time", "robot.choice_stiffness", "robot.body_stiffness"};
 
 }  // namespace dyadsim::analysis

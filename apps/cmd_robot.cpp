@@ -35,7 +35,7 @@ void add_robot_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "robot", "The robot partner (the paper's statistical state machine): print its parameters\n"
                "as the scenario resolves them, or with --dot its state machine as Graphviz.\n"
-               "Example: dyadsim robot --scenario scenarios/paper.yaml --set robot.force_threshold_N=0.5");
+               "Example: dyadsim robot --scenario scenarios/paper.yaml --set robot.force_threshold=0.5");
   o->scenario.add_to(*cmd);
   cmd->add_flag("--dot", o->dot, "Print the state machine (Graphviz) generated from its transition table");
   cmd->callback([o] {

@@ -93,7 +93,7 @@ void add_sweep_command(CLI::App& app) {
       "key) and write DIR/sweep.csv (one row per cell: HRP performance per decision type, human-lead\n"
       "fraction, conflicts won by the robot, and the power of each of the paper's comparisons),\n"
       "DIR/sweep.md (the best cells) and DIR/cell_NNN/aggregate.json.");
-  cmd->footer("Example: dyadsim sweep --grid robot.force_threshold_N=0.5,0.9 --grid humans.start_mean.mean=0.6,0.7 -n 10 --out out/sweep");
+  cmd->footer("Example: dyadsim sweep --grid robot.force_threshold=0.5,0.9 --grid humans.start_mean.mean=0.6,0.7 -n 10 --out out/sweep");
   o->scenario.add_to(*cmd);
   cmd->add_option("--grid", o->grid, "key=v1,v2,... (repeatable)")->required();
   cmd->add_option("--replications,-n", o->replications, "Replications per cell")->check(CLI::Range(1, 100000))->capture_default_str();

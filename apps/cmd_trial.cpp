@@ -34,11 +34,11 @@ std::pair<scenarios::Scenario, scenarios::TrialSpec> trial_of_run(const std::fil
     if (!in) throw std::invalid_argument("--replication " + std::to_string(r) + ": no " + summary.string());
     const nlohmann::json fit = nlohmann::json::parse(in, nullptr, false).value("robot_fit", nlohmann::json());
     if (fit.is_object()) {  // the values complete() sets, as summary.json has them (round-trip precision)
-      sc.robot.movement_time_s = fit.at("movement_time_s").get<double>();
-      sc.robot.choice_stiffness_N_m = fit.at("choice_stiffness_N_m").get<double>();
-      sc.robot.body_stiffness_N_m = fit.at("body_stiffness_N_m").get<double>();
-      sc.robot.start_time_mean_s = fit.at("start_time_mean_s").get<double>();
-      sc.robot.start_time_sd_s = fit.at("start_time_sd_s").get<double>();
+      sc.robot.movement_time = fit.at("movement_time_s").get<double>();
+      sc.robot.choice_stiffness = fit.at("choice_stiffness_N_m").get<double>();
+      sc.robot.body_stiffness = fit.at("body_stiffness_N_m").get<double>();
+      sc.robot.start_mean = fit.at("start_mean_s").get<double>();
+      sc.robot.start_sd = fit.at("start_sd_s").get<double>();
       sc.validate();
     }
   } else if (r != 0) {

@@ -11,6 +11,7 @@
 #include "experiment/experiment.h"
 #include "analysis/summary_json.h"
 #include "scenarios/agent_factory.h"
+#include "scenarios/renamed_keys.h"
 
 namespace dyadsim::experiment {
 
@@ -189,6 +190,7 @@ CalibrationSpec load_calibration_spec(const std::filesystem::path& file) {
   for (const auto& p : root["parameters"]) {
     only_keys(p, file, "parameters[].", {"key", "step"});
     CalibrationParameter c{p["key"].as<std::string>(), number(p["step"], file, "parameters[].step")};
+    if (const auto to = scenarios::renamed_to(c.key)) bad(file, "parameters: " + c.key + ": " + scenarios::renamed_text(*to));
     if (std::find(keys.begin(), keys.end(), c.key) == keys.end()) bad(file, "parameters: unknown scenario key '" + c.key + "'");
     if (!(c.step > 0)) bad(file, "parameters[" + c.key + "].step = " + format(c.step) + ": must be > 0");
     s.parameters.push_back(c);

@@ -95,12 +95,12 @@ Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, in
                               e.what() + ")",
                           phase.experiment.diverged);
     }
-    r.scenario.robot.movement_time_s = r.fit.movement_time_s;
-    r.scenario.robot.choice_stiffness_N_m = r.fit.choice_stiffness_N_m;
-    r.scenario.robot.body_stiffness_N_m = r.fit.body_stiffness_N_m;
-    r.scenario.robot.start_time_mean_s = r.fit.start_time_mean_s;
-    r.scenario.robot.start_time_sd_s = r.fit.start_time_sd_s;
-    r.scenario.robot.one_extra_delay_s = r.fit.one_extra_delay_s;
+    r.scenario.robot.movement_time = r.fit.movement_time_s;
+    r.scenario.robot.choice_stiffness = r.fit.choice_stiffness_N_m;
+    r.scenario.robot.body_stiffness = r.fit.body_stiffness_N_m;
+    r.scenario.robot.start_mean = r.fit.start_mean_s;
+    r.scenario.robot.start_sd = r.fit.start_sd_s;
+    r.scenario.robot.uninformed_wait = r.fit.uninformed_wait_s;
     r.scenario.validate();
   }
   const Experiment robot = run_experiment(r.scenario, scenarios::make_agents(r.scenario, o.agents, partner), jobs,

@@ -9,7 +9,7 @@ namespace dyadsim::experiment {
 
 // The robot alone's BODY error at a BODY stiffness (N/m): a 30 s ROBOT_ALONE run without
 // choices, of this replication. Throws if it diverges.
-double robot_body_rms(const scenarios::Scenario& sc, double body_stiffness_N_m, int replication);
+double robot_body_rms(const scenarios::Scenario& sc, double body_stiffness, int replication);
 
 // That probe for one scenario and replication, as analysis::fit_robot takes it.
 analysis::BodyProbe body_probe(const scenarios::Scenario& sc, int replication);

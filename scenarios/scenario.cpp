@@ -1,5 +1,6 @@
 #include "scenarios/scenario.h"
 
+#include "scenarios/renamed_keys.h"
 #include "scenarios/scenario_text.h"
 
 #include <yaml-cpp/yaml.h>
@@ -122,8 +123,10 @@ std::string closest_name(const std::string& path) {
   return best;
 }
 
-// "unknown key 'x' (did you mean 'y'?)", or else the names allowed where it went wrong.
+// "unknown key 'x' (did you mean 'y'?)", or else the names allowed where it went wrong; a
+// renamed key is "x: renamed to y" (renamed_keys.h).
 [[noreturn]] void fail_unknown(Where w, const std::string& path) {
+  if (const std::optional<std::string_view> to = renamed_to(path)) fail({w.source, path, w.line}, renamed_text(*to));
   const Schema& sch = schema();
   // The first component that is not a group: "rig.hndle" in "rig.hndle.x".
   std::string parent;

@@ -1,5 +1,7 @@
 #include "scenarios/scenario_doc.h"
 
+#include "scenarios/renamed_keys.h"
+
 #include <cstdio>
 #include <type_traits>
 
@@ -71,6 +73,9 @@ std::string markdown(const Scenario& scenario) {
     }
     out += "| `" + k.key + "` | " + k.value + " | " + k.unit + " | " + k.range + " | " + k.source + " |\n";
   }
+  out += "\n## Renamed keys\n\nAn old key is an error that names its new one, wherever a key is read "
+         "(scenarios/renamed_keys.h).\n\n| old key | new key |\n|---|---|\n";
+  for (const RenamedKey& r : kRenamedKeys) out += "| `" + std::string(r.old_key) + "` | `" + std::string(r.new_key) + "` |\n";
   return out;
 }
 

@@ -153,8 +153,8 @@ TEST(RobotFit, MovementTimeAndStartTimeOfMinimumJerkLeadersAreRecovered) {
   // s(u) = 10u³ − 15u⁴ + 6u⁵ = 0.3 at u = 0.3898; the onsets average 0.7 s.
   const double crossing_mean = (3 * 0.3898 * 0.5 + 0.3898 * 1.5) / 4 + 0.7;
   EXPECT_NEAR(f.leader_mean_s, crossing_mean, 2 * kDt);
-  EXPECT_NEAR(f.start_time_mean_s, crossing_mean, 2 * kDt);
-  EXPECT_DOUBLE_EQ(f.start_time_sd_s, f.leader_sd_s);
+  EXPECT_NEAR(f.start_mean_s, crossing_mean, 2 * kDt);
+  EXPECT_DOUBLE_EQ(f.start_sd_s, f.leader_sd_s);
   // An uninformed leader is not a sample of the informed start.
   records[0].told = {0, 0};
   EXPECT_EQ(fit_robot(records, {}, sc, {}).n, 3);
@@ -168,12 +168,12 @@ TEST(RobotFit, TheLaterStartWithoutInformationIsHowMuchLaterUninformedPartnersCr
   for (double T : {0.5, 0.5, 0.5, 1.5}) records.push_back(min_jerk_leader(0.7, T));
   RobotFit f = fit_robot(records, {}, sc, {});
   EXPECT_EQ(f.one_pairs, 4);
-  EXPECT_NEAR(f.one_extra_delay_s, (0.5537 - 0.3898) * (3 * 0.5 + 1.5) / 4, 2 * kDt);
+  EXPECT_NEAR(f.uninformed_wait_s, (0.5537 - 0.3898) * (3 * 0.5 + 1.5) / 4, 2 * kDt);
   // Not ONE: no sample, and the scenario's value is kept.
   for (ChoiceRecord& r : records) r.decision_type = DecisionType::kSame;
   f = fit_robot(records, {}, sc, {});
   EXPECT_EQ(f.one_pairs, 0);
-  EXPECT_EQ(f.one_extra_delay_s, sc.robot.one_extra_delay_s);
+  EXPECT_EQ(f.uninformed_wait_s, sc.robot.uninformed_wait);
 }
 
 TEST(RobotFit, BodyStiffnessGivesTheRobotAloneTheHumansBodyError) {

@@ -74,8 +74,8 @@ TEST(Batch, ReusedHumanTrialsGiveTheSameResultAsRecomputingForRobotKeys) {
   base.protocol.dyads = 1;
   base.protocol.robot_alone_trials = 1;
   scenarios::Scenario cell = base;
-  scenarios::apply_override(cell, "robot.force_threshold_N=0.4");
-  scenarios::apply_override(cell, "robot.hold_time_s=0.3");
+  scenarios::apply_override(cell, "robot.force_threshold=0.4");
+  scenarios::apply_override(cell, "robot.hold_time=0.3");
   const HumanPhase shared = human_phase(base, {.jobs = 2, .replication = 3});
   const Reproduction reused = complete(shared, cell, 2);
   const Reproduction fresh = reproduce(cell, {.jobs = 2, .replication = 3});

@@ -43,6 +43,8 @@ TEST(Calibration, BadTargetsFilesAreRejectedByKey) {
               testing::HasSubstr("unknown key 'extra'"));
   EXPECT_THAT(load_error(ok_target + "parameters: [{key: humans.start_mean.maen, step: 0.1}]\n"),
               testing::HasSubstr("unknown scenario key 'humans.start_mean.maen'"));
+  EXPECT_THAT(load_error(ok_target + "parameters: [{key: robot.lead_s, step: 0.1}]\n"),
+              testing::HasSubstr("parameters: robot.lead_s: renamed to robot.lead"));
   EXPECT_THAT(load_error(ok_target + "parameters: [{key: humans.start_mean.mean, step: -1}]\n"),
               testing::HasSubstr("step = -1"));
   EXPECT_THAT(load_error(ok_target + "parameters: [{key: humans.start_mean.mean, step: 0.1}]\nconditions: [HFP]\n"),

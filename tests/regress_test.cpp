@@ -109,11 +109,11 @@ TEST(Regress, ToleranceCutsAtTheBenjaminiHochbergStepUp) {
 
 TEST(Regress, DifferingKeysNamesTheScenarioKeysThatChanged) {
   scenarios::Scenario a, b;
-  b.robot.force_threshold_N = 0.9;
+  b.robot.force_threshold = 0.9;
   b.seed = 4;
   const auto keys = differing_keys(scenarios::to_yaml(a), scenarios::to_yaml(b));
   ASSERT_EQ(keys.size(), 2u);
-  EXPECT_EQ(keys[0], "robot.force_threshold_N: 0.7 → 0.9");
+  EXPECT_EQ(keys[0], "robot.force_threshold: 0.7 → 0.9");
   EXPECT_EQ(keys[1], "seed: 1 → 4");
 }
 

@@ -110,10 +110,10 @@ TEST(Robot, EntersTheChoiceOneSecondBeforeTheFork) {
 // initiative can move it the paper's 30 %; its minimum-jerk movement has the CHOICE gains.
 TEST(Robot, HoldsThePathWithItsBodyGainsUntilItMoves) {
   RobotParams p;
-  p.body_stiffness_N_m = 5.0;
-  p.choice_stiffness_N_m = 250.0;
-  p.start_time_mean_s = 0.5;
-  p.start_time_sd_s = 0.0;
+  p.body_stiffness = 5.0;
+  p.choice_stiffness = 250.0;
+  p.start_mean = 0.5;
+  p.start_sd = 0.0;
   Harness h(Side::kRight, 1, p);
   // The force it answers a hand held `off` from its set point with (a copy answers, so
   // the run goes on untouched).
@@ -226,7 +226,7 @@ TEST(Robot, LeavesLeaderModeForTheOtherSideUnderForceHeldForTheHoldTime) {
 
 TEST(Robot, AZeroHoldTimeSwitchesOnTheFirstTickOfTheForce) {
   RobotParams p;
-  p.hold_time_s = 0.0;
+  p.hold_time = 0.0;
   const Harness h = leader_with_force_ticks(kPush, 1, p);
   ASSERT_EQ(h.changes.size(), 3u);
   EXPECT_EQ(std::llround((h.changes.back().time - h.force_on) / kDt), 0);
@@ -234,7 +234,7 @@ TEST(Robot, AZeroHoldTimeSwitchesOnTheFirstTickOfTheForce) {
 
 TEST(Robot, AForceExactlyAtTheThresholdDoesNotCount) {
   // "Above the threshold": 0.7 N itself, held for a second, in either force mode.
-  const double at = RobotParams{}.force_threshold_N;
+  const double at = RobotParams{}.force_threshold;
   EXPECT_EQ(leader_with_force(at, 1.0).robot.state(), RobotState::kLeader);
   EXPECT_EQ(leader_with_force(std::nextafter(at, 1.0), 1.0).robot.state(), RobotState::kFollower);
   RobotParams literal;
@@ -305,7 +305,7 @@ TEST(Robot, UninformedTakesARandomSideAndStartsLater) {
   EXPECT_GT(right, kSeeds / 2 - 3 * 8);  // binomial sd ≈ 7.1
   EXPECT_LT(right, kSeeds / 2 + 3 * 8);
   // The same draw, shifted: start times are clamped at 0 only, far below.
-  EXPECT_NEAR(diff_sum / kSeeds, RobotParams{}.one_extra_delay_s, 1e-12);
+  EXPECT_NEAR(diff_sum / kSeeds, RobotParams{}.uninformed_wait, 1e-12);
 }
 
 TEST(Robot, StartTimesAreDeterministicPerStreamAndNormal) {
@@ -329,8 +329,8 @@ TEST(Robot, StartTimesAreDeterministicPerStreamAndNormal) {
   for (double d : delays) mean += d / kChoices;
   for (double d : delays) var += (d - mean) * (d - mean) / (kChoices - 1);
   const RobotParams p;
-  EXPECT_NEAR(mean, p.start_time_mean_s, 3.0 * p.start_time_sd_s / std::sqrt(kChoices));
-  EXPECT_NEAR(std::sqrt(var), p.start_time_sd_s, 3.0 * p.start_time_sd_s / std::sqrt(2.0 * kChoices));
+  EXPECT_NEAR(mean, p.start_mean, 3.0 * p.start_sd / std::sqrt(kChoices));
+  EXPECT_NEAR(std::sqrt(var), p.start_sd, 3.0 * p.start_sd / std::sqrt(2.0 * kChoices));
 }
 
 TEST(RobotMachine, DotHasEveryRowOfTheTable) {
@@ -354,17 +354,17 @@ TEST(RobotMachine, APairOutsideTheTableIsABrokenInvariant) {
 TEST(RobotParams, ValidationNamesTheField) {
   struct Bad { const char* field; std::function<void(RobotParams&)> set; const char* value; };
   const std::vector<Bad> bad = {
-      {"force_threshold_N", [](RobotParams& p) { p.force_threshold_N = 0; }, "0"},
-      {"hold_time_s", [](RobotParams& p) { p.hold_time_s = -0.1; }, "-0.1"},
+      {"force_threshold", [](RobotParams& p) { p.force_threshold = 0; }, "0"},
+      {"hold_time", [](RobotParams& p) { p.hold_time = -0.1; }, "-0.1"},
       {"initiative_fraction", [](RobotParams& p) { p.initiative_fraction = 1.5; }, "1.5"},
-      {"start_time_mean_s", [](RobotParams& p) { p.start_time_mean_s = NAN; }, "nan"},
-      {"start_time_sd_s", [](RobotParams& p) { p.start_time_sd_s = -1; }, "-1"},
-      {"one_extra_delay_s", [](RobotParams& p) { p.one_extra_delay_s = -0.3; }, "-0.3"},
-      {"movement_time_s", [](RobotParams& p) { p.movement_time_s = 0; }, "0"},
-      {"body_stiffness_N_m", [](RobotParams& p) { p.body_stiffness_N_m = 6000; }, "6000"},
-      {"choice_stiffness_N_m", [](RobotParams& p) { p.choice_stiffness_N_m = -400; }, "-400"},
-      {"damping_N_s_m", [](RobotParams& p) { p.damping_N_s_m = 50; }, "50"},
-      {"lead_s", [](RobotParams& p) { p.lead_s = INFINITY; }, "inf"},
+      {"start_mean", [](RobotParams& p) { p.start_mean = NAN; }, "nan"},
+      {"start_sd", [](RobotParams& p) { p.start_sd = -1; }, "-1"},
+      {"uninformed_wait", [](RobotParams& p) { p.uninformed_wait = -0.3; }, "-0.3"},
+      {"movement_time", [](RobotParams& p) { p.movement_time = 0; }, "0"},
+      {"body_stiffness", [](RobotParams& p) { p.body_stiffness = 6000; }, "6000"},
+      {"choice_stiffness", [](RobotParams& p) { p.choice_stiffness = -400; }, "-400"},
+      {"damping", [](RobotParams& p) { p.damping = 50; }, "50"},
+      {"lead", [](RobotParams& p) { p.lead = INFINITY; }, "inf"},
   };
   EXPECT_NO_THROW(RobotParams{}.validate());
   for (const Bad& b : bad) {

@@ -1,4 +1,5 @@
 #include "scenarios/scenario.h"
+#include "scenarios/renamed_keys.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -109,17 +110,17 @@ Scenario odd_scenario() {
     s.humans.traits[i].sd *= 1.0 / 3.0;
   }
   // Every robot field off its default, and no two alike.
-  s.robot.force_threshold_N = 0.1 + 0.2;
-  s.robot.hold_time_s = 0.19;
+  s.robot.force_threshold = 0.1 + 0.2;
+  s.robot.hold_time = 0.19;
   s.robot.initiative_fraction = 0.27;
-  s.robot.start_time_mean_s = 0.81;
-  s.robot.start_time_sd_s = 0.13;
-  s.robot.one_extra_delay_s = 0.33;
-  s.robot.movement_time_s = 0.57;
-  s.robot.body_stiffness_N_m = 160.5;
-  s.robot.choice_stiffness_N_m = 410.25;
-  s.robot.damping_N_s_m = 2.75;
-  s.robot.lead_s = 0.085;
+  s.robot.start_mean = 0.81;
+  s.robot.start_sd = 0.13;
+  s.robot.uninformed_wait = 0.33;
+  s.robot.movement_time = 0.57;
+  s.robot.body_stiffness = 160.5;
+  s.robot.choice_stiffness = 410.25;
+  s.robot.damping = 2.75;
+  s.robot.lead = 0.085;
   s.robot.force_opposing_only = false;
   s.robot.initiative_fraction = 0.25;  // must equal analysis.initiative_fraction
   s.analysis = {.window = 1.9, .initiative_fraction = 0.25, .completion_fraction = 0.8,
@@ -186,17 +187,17 @@ void expect_same(const Scenario& a, const Scenario& b) {
     DYADSIM_EXPECT_FIELD(humans.traits[i].mean);
     DYADSIM_EXPECT_FIELD(humans.traits[i].sd);
   }
-  DYADSIM_EXPECT_FIELD(robot.force_threshold_N);
-  DYADSIM_EXPECT_FIELD(robot.hold_time_s);
+  DYADSIM_EXPECT_FIELD(robot.force_threshold);
+  DYADSIM_EXPECT_FIELD(robot.hold_time);
   DYADSIM_EXPECT_FIELD(robot.initiative_fraction);
-  DYADSIM_EXPECT_FIELD(robot.start_time_mean_s);
-  DYADSIM_EXPECT_FIELD(robot.start_time_sd_s);
-  DYADSIM_EXPECT_FIELD(robot.one_extra_delay_s);
-  DYADSIM_EXPECT_FIELD(robot.movement_time_s);
-  DYADSIM_EXPECT_FIELD(robot.body_stiffness_N_m);
-  DYADSIM_EXPECT_FIELD(robot.choice_stiffness_N_m);
-  DYADSIM_EXPECT_FIELD(robot.damping_N_s_m);
-  DYADSIM_EXPECT_FIELD(robot.lead_s);
+  DYADSIM_EXPECT_FIELD(robot.start_mean);
+  DYADSIM_EXPECT_FIELD(robot.start_sd);
+  DYADSIM_EXPECT_FIELD(robot.uninformed_wait);
+  DYADSIM_EXPECT_FIELD(robot.movement_time);
+  DYADSIM_EXPECT_FIELD(robot.body_stiffness);
+  DYADSIM_EXPECT_FIELD(robot.choice_stiffness);
+  DYADSIM_EXPECT_FIELD(robot.damping);
+  DYADSIM_EXPECT_FIELD(robot.lead);
   DYADSIM_EXPECT_INT(robot.force_opposing_only);
 #undef DYADSIM_EXPECT_FIELD
 #undef DYADSIM_EXPECT_INT
@@ -325,18 +326,39 @@ TEST(Scenario, ValuesReadByKeyAndOverridesResolvedOverAScenario) {
   EXPECT_EQ(std::get<std::uint64_t>(get(base, "seed", "get")), 1u);
   EXPECT_EQ(std::get<bool>(get(base, "robot.force_opposing_only", "get")), true);
   EXPECT_EQ(std::get<std::string>(get(base, "task.decision_scheme", "get")), "balanced");
-  EXPECT_THAT([&] { get(base, "robot.force_treshold_N", "get"); },
-              ThrowsMessage<ScenarioError>(HasSubstr("get: unknown key 'robot.force_treshold_N' (did you mean 'robot.force_threshold_N'?)")));
+  EXPECT_THAT([&] { get(base, "robot.force_treshold", "get"); },
+              ThrowsMessage<ScenarioError>(HasSubstr("get: unknown key 'robot.force_treshold' (did you mean 'robot.force_threshold'?)")));
   const std::vector<std::string> sets = {"protocol.dyads=3"};
   const Scenario r = resolve_scenario(base, "mine", sets);
   EXPECT_EQ(r.protocol.dyads, 3);
   EXPECT_EQ(r.task.x_max, 0.03);
-  const std::vector<std::string> bad = {"robot.hold_time_s=-1"};
+  const std::vector<std::string> bad = {"robot.hold_time=-1"};
   EXPECT_THAT([&] { resolve_scenario(base, "mine", bad); },
-              ThrowsMessage<ScenarioError>(HasSubstr("--set robot.hold_time_s=-1: robot.hold_time_s")));
+              ThrowsMessage<ScenarioError>(HasSubstr("--set robot.hold_time=-1: robot.hold_time")));
   Scenario invalid = base;
   invalid.task.x_max = -1;
   EXPECT_THAT([&] { resolve_scenario(invalid, "mine", {}); }, ThrowsMessage<ScenarioError>(HasSubstr("mine: task.x_max")));
+}
+
+// Every renamed key, wherever a key is read: its new name is a key, the old one an error
+// naming both, from the file (with its line), --set, get and set alike.
+TEST(Scenario, RenamedKeysAreErrorsNamingTheNewKey) {
+  const std::vector<std::string> keys = scenario_keys();
+  for (const RenamedKey& r : kRenamedKeys) {
+    const std::string old_key(r.old_key), new_key(r.new_key);
+    SCOPED_TRACE(old_key);
+    EXPECT_EQ(std::count(keys.begin(), keys.end(), new_key), 1);
+    EXPECT_EQ(std::count(keys.begin(), keys.end(), old_key), 0);
+    const std::string what = old_key + ": renamed to " + new_key;
+    const std::string leaf = old_key.substr(old_key.find('.') + 1);
+    EXPECT_EQ(error_of([&] { load_scenario_string("seed: 2\nrobot:\n  " + leaf + ": 1\n", "old.yaml"); }),
+              "old.yaml: " + what + " (line 3)");
+    const std::vector<std::string> sets = {old_key + "=1"};
+    EXPECT_EQ(error_of([&] { resolve_scenario({}, sets); }), "--set " + old_key + "=1: " + what);
+    Scenario s;
+    EXPECT_EQ(error_of([&] { get(s, old_key, "get"); }), "get: " + what);
+    EXPECT_EQ(error_of([&] { set(s, old_key, 1.0, "set"); }), "set: " + what);
+  }
 }
 
 TEST(Scenario, OverridesValidateOnlyAtTheEnd) {

@@ -168,7 +168,7 @@ TEST(Schema, ErrorsCarryKeyValueAndRule) {
 
 TEST(Schema, KeysPrintOneLinePerKey) {
   Scenario s;
-  s.robot.hold_time_s = 0.25;
+  s.robot.hold_time = 0.25;
   std::istringstream text(keys_text(s));
   std::string line;
   std::getline(text, line);
@@ -176,7 +176,7 @@ TEST(Schema, KeysPrintOneLinePerKey) {
   std::vector<std::string> keys;
   while (std::getline(text, line)) {
     keys.push_back(line.substr(0, line.find(' ')));
-    if (keys.back() == "robot.hold_time_s") EXPECT_THAT(line, testing::MatchesRegex("robot.hold_time_s +0.25 +s +\\[0, inf\\) +paper: .*"));
+    if (keys.back() == "robot.hold_time") EXPECT_THAT(line, testing::MatchesRegex("robot.hold_time +0.25 +s +\\[0, inf\\) +paper: .*"));
   }
   EXPECT_EQ(keys, scenario_keys());
 }

@@ -29,11 +29,11 @@ std::string error_of(const std::function<void()>& f) {
 }
 
 TEST(Sweep, AxesParseAndBadOnesAreNamed) {
-  const SweepAxis a = parse_axis("robot.hold_time_s=0.2,0.3,0.4");
-  EXPECT_EQ(a.key, "robot.hold_time_s");
+  const SweepAxis a = parse_axis("robot.hold_time=0.2,0.3,0.4");
+  EXPECT_EQ(a.key, "robot.hold_time");
   EXPECT_EQ(a.values, (std::vector<std::string>{"0.2", "0.3", "0.4"}));
   EXPECT_EQ(parse_axis("k=1").values, std::vector<std::string>{"1"});
-  EXPECT_EQ(error_of([] { parse_axis("robot.hold_time_s"); }), "--grid robot.hold_time_s: expected key=v1,v2,...");
+  EXPECT_EQ(error_of([] { parse_axis("robot.hold_time"); }), "--grid robot.hold_time: expected key=v1,v2,...");
   EXPECT_EQ(error_of([] { parse_axis("=1,2"); }), "--grid =1,2: expected key=v1,v2,...");
   EXPECT_EQ(error_of([] { parse_axis("k="); }), "--grid k=: expected key=v1,v2,...");
   EXPECT_EQ(error_of([] { parse_axis("k=1,,2"); }), "--grid k=1,,2: empty value");
@@ -42,24 +42,29 @@ TEST(Sweep, AxesParseAndBadOnesAreNamed) {
 
 TEST(Sweep, CellsAreTheProductWithTheLastAxisFastest) {
   const scenarios::Scenario base;
-  const SweepPlan p = plan_sweep(base, {parse_axis("robot.hold_time_s=0.2,0.3"), parse_axis("humans.start_mean.mean=0.6,0.7,0.8")});
+  const SweepPlan p = plan_sweep(base, {parse_axis("robot.hold_time=0.2,0.3"), parse_axis("humans.start_mean.mean=0.6,0.7,0.8")});
   ASSERT_EQ(p.cells.size(), 6u);
-  EXPECT_EQ(p.cells[0].sets, (std::vector<std::string>{"robot.hold_time_s=0.2", "humans.start_mean.mean=0.6"}));
-  EXPECT_EQ(p.cells[1].sets, (std::vector<std::string>{"robot.hold_time_s=0.2", "humans.start_mean.mean=0.7"}));
-  EXPECT_EQ(p.cells[3].sets, (std::vector<std::string>{"robot.hold_time_s=0.3", "humans.start_mean.mean=0.6"}));
-  EXPECT_EQ(p.cells[5].scenario.robot.hold_time_s, 0.3);
-  EXPECT_EQ(describe(p.cells[4]), "robot.hold_time_s=0.3, humans.start_mean.mean=0.7");
+  EXPECT_EQ(p.cells[0].sets, (std::vector<std::string>{"robot.hold_time=0.2", "humans.start_mean.mean=0.6"}));
+  EXPECT_EQ(p.cells[1].sets, (std::vector<std::string>{"robot.hold_time=0.2", "humans.start_mean.mean=0.7"}));
+  EXPECT_EQ(p.cells[3].sets, (std::vector<std::string>{"robot.hold_time=0.3", "humans.start_mean.mean=0.6"}));
+  EXPECT_EQ(p.cells[5].scenario.robot.hold_time, 0.3);
+  EXPECT_EQ(describe(p.cells[4]), "robot.hold_time=0.3, humans.start_mean.mean=0.7");
   EXPECT_EQ(cell_name(4), "cell_004");
   EXPECT_FALSE(p.robot_only);  // a humans.* axis: every cell runs its own human trials
-  EXPECT_TRUE(plan_sweep(base, {parse_axis("robot.hold_time_s=0.2,0.3"), parse_axis("robot.force_threshold_N=1")}).robot_only);
+  EXPECT_TRUE(plan_sweep(base, {parse_axis("robot.hold_time=0.2,0.3"), parse_axis("robot.force_threshold=1")}).robot_only);
 }
 
 TEST(Sweep, BadCellsAndFittedKeysFailBeforeAnythingRuns) {
   const scenarios::Scenario base;
-  EXPECT_THAT(error_of([&] { plan_sweep(base, {parse_axis("robot.start_time_mean_s=0.5,0.6")}); }),
-              testing::HasSubstr("--grid robot.start_time_mean_s: this key is fitted"));
-  EXPECT_THAT(error_of([&] { plan_sweep(base, {parse_axis("robot.hold_time_s=0.2,-1")}); }),
-              testing::HasSubstr("robot.hold_time_s"));
+  EXPECT_THAT(error_of([&] { plan_sweep(base, {parse_axis("robot.start_mean=0.5,0.6")}); }),
+              testing::HasSubstr("--grid robot.start_mean: this key is fitted"));
+  EXPECT_THAT(error_of([&] { plan_sweep(base, {parse_axis("robot.hold_time=0.2,-1")}); }),
+              testing::HasSubstr("robot.hold_time"));
+  // A renamed key is an axis of no sweep (scenarios/renamed_keys.h), fitted or not.
+  EXPECT_THAT(error_of([&] { plan_sweep(base, {parse_axis("robot.hold_time_s=0.2,0.3")}); }),
+              testing::HasSubstr("robot.hold_time_s: renamed to robot.hold_time"));
+  EXPECT_THAT(error_of([&] { plan_sweep(base, {parse_axis("robot.start_time_mean_s=0.5")}); }),
+              testing::HasSubstr("robot.start_time_mean_s: renamed to robot.start_mean"));
   EXPECT_THAT(error_of([&] { plan_sweep(base, {parse_axis("robot.no_such_key=1")}); }), testing::HasSubstr("robot.no_such_key"));
 }
 
@@ -93,12 +98,12 @@ TEST(Sweep, BestCellsAreTheClosestLeadAndTheHighestPerformance) {
 }
 
 TEST(Sweep, CsvHasOneRowPerCellAndAPowerColumnPerFinding) {
-  const SweepPlan p = plan_sweep(scenarios::Scenario{}, {parse_axis("robot.hold_time_s=0.2,0.3")});
+  const SweepPlan p = plan_sweep(scenarios::Scenario{}, {parse_axis("robot.hold_time=0.2,0.3")});
   const std::vector<std::vector<ReplicationResult>> results = {
       {made(0.75, 0.5, 0.25, 0.5, true), made(0.75, 0.5, 0.25, 0.5, false)},
       {made(NAN, NAN, NAN, NAN, false), made(NAN, NAN, NAN, NAN, false)}};
   EXPECT_EQ(sweep_csv(p, results),
-            "robot_hold_time_s,hrp_same,hrp_one,hrp_oppo,human_lead_fraction,conflicts_won_by_robot_fraction,"
+            "robot_hold_time,hrp_same,hrp_one,hrp_oppo,human_lead_fraction,conflicts_won_by_robot_fraction,"
             "power_tableI_1C_best,power_dominance_HRP_human\n"
             "0.2,0.75,0.5,0.25,0.5,0.5,0.5,1\n"
             "0.3,NA,NA,NA,NA,NA,0,1\n");
@@ -109,7 +114,7 @@ TEST(Sweep, RobotOnlyGridSharesTheHumanTrialsAndChangesNoResult) {
   scenarios::Scenario base = test::short_scenario();
   base.protocol.dyads = 1;
   base.protocol.robot_alone_trials = 1;
-  const SweepPlan p = plan_sweep(base, {parse_axis("robot.force_threshold_N=0.4,0.9")});
+  const SweepPlan p = plan_sweep(base, {parse_axis("robot.force_threshold=0.4,0.9")});
   ASSERT_TRUE(p.robot_only);
   // cell_done (progress) once per cell and replication, in order with one job, in any with two.
   std::vector<std::pair<size_t, int>> done_one, done_two;

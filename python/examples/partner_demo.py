@@ -22,8 +22,8 @@ class Follower:
     """Never leads: an impedance to the path's centre line, moved to a branch only once the
     cursor (the shared object) has gone a fraction of the way there."""
 
-    def __init__(self, stiffness=150.0, damping=3.0, lead_s=0.1, follow_fraction=0.3):
-        self.k, self.b, self.lead, self.fraction = stiffness, damping, lead_s, follow_fraction
+    def __init__(self, stiffness=150.0, damping=3.0, lead=0.1, follow_fraction=0.3):
+        self.k, self.b, self.lead, self.fraction = stiffness, damping, lead, follow_fraction
         self.mode = "track"
 
     def __call__(self, obs):

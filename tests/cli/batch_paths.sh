@@ -53,14 +53,14 @@ resume)
   if run batch --scenario "$scenario" -n $((n - 1)) --out "$work/killed"; then echo "a smaller -n dropped a replication"; exit 1; fi ;;
 sweep)
   for j in 1 2; do
-    run sweep --scenario "$scenario" --grid robot.force_threshold_N=0.5,0.9 --grid humans.start_mean.mean=0.6,0.7 -n 3 --jobs $j --out "$work/jobs$j"
+    run sweep --scenario "$scenario" --grid robot.force_threshold=0.5,0.9 --grid humans.start_mean.mean=0.6,0.7 -n 3 --jobs $j --out "$work/jobs$j"
   done
   differ "$work/jobs1" "$work/jobs2" || exit 1
   echo "sweep: identical for 1 and 2 jobs but for the command line" ;;
 regress)
   run regress --scenario "$scenario" -n 3 --baseline "$work/baseline.json" --update
   run regress --scenario "$scenario" --baseline "$work/baseline.json"                     # same: 0
-  rc=0; run regress --scenario "$scenario" --baseline "$work/baseline.json" --set robot.force_threshold_N=1.5 --allow-scenario-change || rc=$?
+  rc=0; run regress --scenario "$scenario" --baseline "$work/baseline.json" --set robot.force_threshold=1.5 --allow-scenario-change || rc=$?
   test $rc = 1                                                                           # changed: 1
   # Another scenario is a change even where no figure moves (the divergence limit is far
   # above any speed here), with its keys listed; --allow-scenario-change compares figures.

@@ -54,14 +54,22 @@ expect 2 "--dt 0.0001" "rows" -- task $S --dt 1e-4 --set task.trial_duration=360
 expect 2 "--scenario" "expected a file name" -- trial --scenario "" $out
 # robot takes the scenario options: a bad key is refused, a good one printed resolved.
 expect 2 "robot.nope" -- robot $S --set robot.nope=1
-expect 0 -- robot $S --set robot.force_threshold_N=0.45
-grep -q "^robot.force_threshold_N  *0.45 " "$work/stdout" || { echo "FAIL robot --set not printed"; failures=$((failures + 1)); }
+expect 0 -- robot $S --set robot.force_threshold=0.45
+grep -q "^robot.force_threshold  *0.45 " "$work/stdout" || { echo "FAIL robot --set not printed"; failures=$((failures + 1)); }
+# A renamed key (scenarios/renamed_keys.h) names its new name wherever a key is read.
+renamed="robot.force_threshold_N: renamed to robot.force_threshold"
+expect 2 "--set robot.force_threshold_N=0.5: $renamed" -- trial $S --set robot.force_threshold_N=0.5 $out
+printf 'robot:\n  force_threshold_N: 0.5\n' > "$work/old_keys.yaml"
+expect 2 "old_keys.yaml: $renamed (line 2)" -- trial --scenario "$work/old_keys.yaml" $out
+expect 2 "$renamed" -- sweep $S -n 1 --grid robot.force_threshold_N=0.5,0.9 $out
+printf 'targets:\n  - {summary: /predictors/1C/accuracy, value: 0.9, scale: 0.1}\nparameters:\n  - {key: robot.lead_s, step: 0.1}\n' > "$work/old_targets.yaml"
+expect 2 "parameters: robot.lead_s: renamed to robot.lead" -- calibrate $S --targets "$work/old_targets.yaml" $out
 expect 2 "--evaluations" -- calibrate $S --evaluations 0 $out
 expect 2 "--evaluations" -- calibrate $S --evaluations -5 $out
 expect 2 "--replications" -- calibrate $S --replications 0 $out
 expect 2 "--replications" -- batch $S -n 0 $out
 expect 2 "--jobs" -- batch $S --jobs 0 $out
-expect 2 "--replications" -- sweep $S -n 0 --grid robot.hold_time_s=0.1 $out
+expect 2 "--replications" -- sweep $S -n 0 --grid robot.hold_time=0.1 $out
 expect 2 "--fps" "'nan'" -- render $S --fps nan $out
 expect 2 "--handle" -- render $S --handle 9 $out
 expect 2 "--seed" "'-3'" -- probe --seed -3 $out

@@ -8,7 +8,7 @@ mode=$1 dyadsim=$2 scenario=$3 work=$4
 rm -rf "$work" && mkdir -p "$work"
 case $mode in
 reproduce) set -- reproduce --scenario "$scenario" -j 2 ;;
-sweep) total=4; set -- sweep --scenario "$scenario" --grid robot.force_threshold_N=0.5,0.9 -n 2 -j 2 ;;
+sweep) total=4; set -- sweep --scenario "$scenario" --grid robot.force_threshold=0.5,0.9 -n 2 -j 2 ;;
 calibrate) total=3; set -- calibrate --scenario "$scenario" --targets "$(dirname "$scenario")/calibration/targets.yaml" \
                           --evaluations 3 --replications 1 -j 2 ;;
 *) echo "unknown mode $mode"; exit 2 ;;

@@ -20,11 +20,11 @@ def test_default_and_load_round_trip(dyadsim):
 def test_set_get_keys(dyadsim):
     sc = dyadsim.Scenario.default()
     keys = sc.keys()
-    assert keys[0] == "seed" and "robot.force_threshold_N" in keys and len(keys) == len(set(keys))
+    assert keys[0] == "seed" and "robot.force_threshold" in keys and len(keys) == len(set(keys))
     for k in keys:
         sc.get(k)  # every key reads
-    sc.set("robot.force_threshold_N", 0.9)
-    assert sc.get("robot.force_threshold_N") == 0.9
+    sc.set("robot.force_threshold", 0.9)
+    assert sc.get("robot.force_threshold") == 0.9
     sc.set("protocol.dyads", 3)
     assert sc.get("protocol.dyads") == 3 and isinstance(sc.get("protocol.dyads"), int)
     sc.set("robot.force_opposing_only", False)
@@ -38,7 +38,7 @@ def test_set_get_keys(dyadsim):
     # A float goes through its shortest round-trip text: bit for bit.
     sc.set("rig.object.mass", 0.1 + 0.2)
     assert sc.get("rig.object.mass") == 0.1 + 0.2
-    sets = ["robot.force_threshold_N=0.9", "protocol.dyads=3", "robot.force_opposing_only=false",
+    sets = ["robot.force_threshold=0.9", "protocol.dyads=3", "robot.force_opposing_only=false",
             "task.decision_weights=[1,2,3]", "task.decision_scheme=independent", f"seed={2**64 - 1}",
             f"rig.object.mass={0.1 + 0.2!r}"]
     args = [a for s in sets for a in ("--set", s)]
@@ -61,10 +61,10 @@ def cli_message(*sets):
 
 
 @pytest.mark.parametrize("key,value,text", [
-    ("robot.force_threshold_N", -1, "-1"),                  # out of range
-    ("robot.force_threshold_N", "abc", "abc"),              # not a number
+    ("robot.force_threshold", -1, "-1"),                  # out of range
+    ("robot.force_threshold", "abc", "abc"),              # not a number
     ("protocol.dyads", 1.5, "1.5"),                         # a fraction for an integer
-    ("robot.force_treshold_N", 0.9, "0.9"),                 # unknown key, with a suggestion
+    ("robot.force_treshold", 0.9, "0.9"),                 # unknown key, with a suggestion
     ("task.x_max", math.inf, ".inf"),
     ("task.decision_weights", [1, 2], "[1,2]"),
 ])
@@ -82,15 +82,25 @@ def test_bad_input_is_the_command_lines_message(dyadsim, key, value, text):
 
 def test_errors_of_get_load_and_types(dyadsim, tmp_path):
     sc = dyadsim.Scenario.default()
-    with pytest.raises(ValueError, match="unknown key 'robot.forc'.*force_threshold_N"):
+    with pytest.raises(ValueError, match="unknown key 'robot.forc'.*force_threshold"):
         sc.get("robot.forc")
-    with pytest.raises(TypeError, match="robot.force_threshold_N"):
-        sc.set("robot.force_threshold_N", object())
+    with pytest.raises(TypeError, match="robot.force_threshold"):
+        sc.set("robot.force_threshold", object())
     bad = tmp_path / "bad.yaml"
-    bad.write_text("robot:\n  hold_time_s: -2\n")
+    bad.write_text("robot:\n  hold_time: -2\n")
     with pytest.raises(ValueError) as e:
         dyadsim.Scenario.load(str(bad))
     r = cli("scenario", "--scenario", bad, check=False)
-    assert r.returncode == 2 and str(e.value) in r.stderr and "robot.hold_time_s" in str(e.value)
+    assert r.returncode == 2 and str(e.value) in r.stderr and "robot.hold_time" in str(e.value)
     with pytest.raises(ValueError, match="no such file"):
         dyadsim.Scenario.load(str(tmp_path / "missing.yaml"))
+
+
+def test_a_renamed_key_names_its_new_name(dyadsim):
+    sc = dyadsim.Scenario.default()
+    with pytest.raises(ValueError) as e:
+        sc.set("robot.lead_s", 0.1)
+    assert "robot.lead_s: renamed to robot.lead" in str(e.value)
+    assert str(e.value) in cli_message("robot.lead_s=0.1")
+    with pytest.raises(ValueError, match="get: robot.hold_time_s: renamed to robot.hold_time"):
+        sc.get("robot.hold_time_s")
