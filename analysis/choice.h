@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/agent.h"
 #include "controllers/condition.h"
 #include "scenarios/task.h"
 
@@ -34,12 +35,11 @@ namespace dyadsim::analysis {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// -1 left, +1 right, 0 none.
-using Side = int;
-inline Side side_of(double x) { return x > 0 ? 1 : (x < 0 ? -1 : 0); }
-inline Side side_of(scenarios::Highlight h) {
-  return h == scenarios::Highlight::kRight ? 1 : (h == scenarios::Highlight::kLeft ? -1 : 0);
-}
+// The one side type (agents/agent.h): a highlight, a choice, a crossing. choices.csv codes it
+// as sign(): -1 left, +1 right, 0 none (docs/data.md).
+using agents::Side;
+using agents::side_of;
+using agents::sign;
 
 // The window's time series: sample k is at t0 + k·dt seconds after the CHOICE start.
 struct ChoiceWindow {
@@ -67,17 +67,17 @@ struct ChoiceRecord {
   scenarios::DecisionType decision_type = scenarios::DecisionType::kSame;
   int partners = 1;
   std::array<controllers::Role, 2> role{};
-  std::array<Side, 2> told{};  // the side each partner was told (0 = nothing)
+  std::array<Side, 2> told{};  // the side each partner was told (kNone = nothing)
 
   ChoiceWindow window;
 
   // Criteria (filled by score_choice).
-  Side chosen = 0;
+  Side chosen = Side::kNone;
   double rms = kNaN;          // m
   double performance = kNaN;  // 1 − rms / rms_max, filled over a sample
   std::array<double, 2> start_time{kNaN, kNaN};  // s from the CHOICE start
   double first_crossing_time = kNaN;  // s
-  Side first_crossing_side = 0;
+  Side first_crossing_side = Side::kNone;
   double completion_time = kNaN;      // s
   int leader = -1;                    // partner index, or -1
 };

@@ -14,7 +14,7 @@ namespace {
 std::pair<double, Side> first_exit(const ChoiceWindow& w, const std::vector<double>& x, double x_th) {
   for (size_t k = 0; k < x.size(); ++k)
     if (std::abs(x[k]) > x_th) return {w.time(k), side_of(x[k])};
-  return {kNaN, 0};
+  return {kNaN, Side::kNone};
 }
 
 }  // namespace
@@ -34,7 +34,7 @@ void score_choice(ChoiceRecord& r, double x_th, double x_complete) {
 
   // Start times of each partner, and the first crossing among them.
   r.first_crossing_time = kNaN;
-  r.first_crossing_side = 0;
+  r.first_crossing_side = Side::kNone;
   for (int p = 0; p < r.partners; ++p) {
     const auto [t, side] = first_exit(w, w.position[p], x_th);
     r.start_time[p] = t;
@@ -46,9 +46,9 @@ void score_choice(ChoiceRecord& r, double x_th, double x_complete) {
 
   // Motion completion: the cursor reaches x_complete on the chosen side.
   r.completion_time = kNaN;
-  if (r.chosen != 0)
+  if (r.chosen != Side::kNone)
     for (size_t k = 0; k < w.size(); ++k)
-      if (w.cursor[k] * r.chosen >= x_complete) {
+      if (w.cursor[k] * sign(r.chosen) >= x_complete) {
         r.completion_time = w.time(k);
         break;
       }
@@ -56,7 +56,7 @@ void score_choice(ChoiceRecord& r, double x_th, double x_complete) {
   // Leader: the only partner told the chosen side, else the first to start.
   r.leader = -1;
   if (r.partners == 2) {
-    const bool a = r.told[0] == r.chosen && r.chosen != 0, b = r.told[1] == r.chosen && r.chosen != 0;
+    const bool a = r.told[0] == r.chosen && r.chosen != Side::kNone, b = r.told[1] == r.chosen && r.chosen != Side::kNone;
     if (a != b) {
       r.leader = a ? 0 : 1;
     } else {
@@ -96,7 +96,7 @@ std::vector<ChoiceRecord> extract_choices(const scenarios::TrialLog& log, const 
       r.partners = g.handle_count;
       for (int p = 0; p < g.handle_count; ++p) {
         r.role[p] = topo.roles[g.handles[p]];
-        r.told[p] = side_of(c.highlight[scenarios::info_slot(log.spec.condition, g.handles[p])]);
+        r.told[p] = c.highlight[scenarios::info_slot(log.spec.condition, g.handles[p])];
       }
       ChoiceWindow& w = r.window;
       w.dt = dt;
@@ -115,7 +115,7 @@ std::vector<ChoiceRecord> extract_choices(const scenarios::TrialLog& log, const 
       const Side chosen = side_of(w.cursor.back());
       for (size_t k = first; k < first + n; ++k) {
         const scenarios::PathPoint& p = log.samples[k].path;
-        w.target.push_back(!p.forked ? p.centre : (chosen < 0 ? p.left : p.right));
+        w.target.push_back(!p.forked ? p.centre : (chosen == Side::kLeft ? p.left : p.right));
       }
       score_choice(r, x_th, x_complete);
       out.push_back(std::move(r));

@@ -15,7 +15,7 @@ size_t index_at(const ChoiceWindow& w, double t) {
   return static_cast<size_t>(std::clamp(k, 0.0, static_cast<double>(w.size() - 1)));
 }
 
-bool correct(double value, Side chosen) { return chosen != 0 && side_of(value) == chosen; }
+bool correct(double value, Side chosen) { return chosen != Side::kNone && side_of(value) == chosen; }
 
 double accuracy(const std::vector<const ChoiceRecord*>& s, Predictor p, double a, double b) {
   if (s.empty()) return kNaN;
@@ -135,7 +135,7 @@ FirstCrossing first_crossing(const std::vector<const ChoiceRecord*>& s, double f
   for (const ChoiceRecord* r : s) {
     const ChoiceWindow& w = r->window;
     double t = kNaN;
-    Side side = 0;
+    Side side = Side::kNone;
     for (int p = 0; p < r->partners; ++p)
       for (size_t k = 0; k < w.size() && !(w.time(k) >= t); ++k)
         if (std::abs(w.position[p][k]) > x_th) {
@@ -146,7 +146,7 @@ FirstCrossing first_crossing(const std::vector<const ChoiceRecord*>& s, double f
     if (std::isnan(t) || t > until) continue;
     ++fc.crossed;
     time_sum += t;
-    right += r->chosen != 0 && side == r->chosen;
+    right += r->chosen != Side::kNone && side == r->chosen;
   }
   if (fc.n > 0) fc.accuracy = static_cast<double>(right) / fc.n;
   if (fc.crossed > 0) fc.mean_time = time_sum / fc.crossed;

@@ -57,18 +57,18 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
   for (const ChoiceRecord& r : records) {
     if (r.condition != controllers::Condition::kHfop || (r.training && !sc.analysis.include_training)) continue;
     if (r.decision_type == scenarios::DecisionType::kOne) {
-      const int informed = r.told[0] != 0 ? 0 : 1;
-      if (r.told[1 - informed] == 0 && std::isfinite(r.start_time[0]) && std::isfinite(r.start_time[1]))
+      const int informed = r.told[0] != Side::kNone ? 0 : 1;
+      if (r.told[1 - informed] == Side::kNone && std::isfinite(r.start_time[0]) && std::isfinite(r.start_time[1]))
         one_later.push_back(r.start_time[1 - informed] - r.start_time[informed]);
     }
     if (r.leader < 0) continue;
     const int l = r.leader;
-    if (r.told[l] == 0 || r.told[l] != r.chosen || !std::isfinite(r.start_time[l])) continue;
+    if (r.told[l] == Side::kNone || r.told[l] != r.chosen || !std::isfinite(r.start_time[l])) continue;
     leaders.push_back(r.start_time[l]);
     // The leader's own handle reaching the completion threshold, after its start.
     const std::vector<double>& x = r.window.position[l];
     for (size_t k = 0; k < x.size(); ++k)
-      if (r.window.time(k) > r.start_time[l] && x[k] * r.chosen >= x_done) {
+      if (r.window.time(k) > r.start_time[l] && x[k] * sign(r.chosen) >= x_done) {
         reaches.push_back((r.window.time(k) - r.start_time[l]) / (u_done - u_start));
         break;
       }

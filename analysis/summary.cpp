@@ -234,18 +234,19 @@ scenarios::Table choices_table(const std::vector<ChoiceRecord>& records, const A
   integer("unit", [](const ChoiceRecord& r) { return r.unit; });
   integer("choice", [](const ChoiceRecord& r) { return r.choice; });
   t.add_text("decision_type", [&c](std::size_t r) { return scenarios::to_string(c[r].decision_type); });
-  integer("told_0", [](const ChoiceRecord& r) { return r.told[0]; });
-  integer("told_1", [](const ChoiceRecord& r) { return r.told[1]; });
+  // A side as its code (docs/data.md): -1 left, +1 right, 0 none.
+  integer("told_0", [](const ChoiceRecord& r) { return sign(r.told[0]); });
+  integer("told_1", [](const ChoiceRecord& r) { return sign(r.told[1]); });
   t.add_text("role_1", [&c](std::size_t r) -> std::string_view {  // empty (NA): the unit has one partner
     return c[r].partners < 2 ? "" : c[r].role[1] == controllers::Role::kRobot ? "robot" : "human";
   });
-  integer("chosen", [](const ChoiceRecord& r) { return r.chosen; });
+  integer("chosen", [](const ChoiceRecord& r) { return sign(r.chosen); });
   real("rms_m", [](const ChoiceRecord& r) { return r.rms; });
   real("performance", [](const ChoiceRecord& r) { return r.performance; });
   real("start_time_0_s", [](const ChoiceRecord& r) { return r.start_time[0]; });
   real("start_time_1_s", [](const ChoiceRecord& r) { return r.start_time[1]; });
   real("first_crossing_time_s", [](const ChoiceRecord& r) { return r.first_crossing_time; });
-  integer("first_crossing_side", [](const ChoiceRecord& r) { return r.first_crossing_side; }, 0);  // 0: no crossing
+  integer("first_crossing_side", [](const ChoiceRecord& r) { return sign(r.first_crossing_side); }, 0);  // 0: no crossing
   real("completion_time_s", [](const ChoiceRecord& r) { return r.completion_time; });
   integer("leader", [](const ChoiceRecord& r) { return r.leader; }, -1);
   for (const PredictorFit& f : a.predictors)

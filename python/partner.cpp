@@ -5,6 +5,7 @@
 
 #include "agents/agent.h"
 #include "controllers/condition.h"
+#include "scenarios/task.h"
 
 namespace dyadsim::python {
 
@@ -18,10 +19,6 @@ struct ScreenView {
     return *screen;
   }
 };
-
-std::string highlight_name(agents::Side s) {
-  return s == agents::Side::kLeft ? "left" : s == agents::Side::kRight ? "right" : "none";
-}
 
 struct PartnerObservation {
   double time = 0.0;
@@ -168,7 +165,7 @@ void bind_partner(py::module_& m) {
                              "s, how far ahead the screen shows")
       .def("path", [](const ScreenView& s, double t) { return s.get().path(t); }, py::arg("t"),
            "The path at row t (s), for t in [now - history, now + preview_horizon]; rows beyond read as the horizon row.")
-      .def("highlight", [](const ScreenView& s, double t) { return highlight_name(s.get().highlight(t)); }, py::arg("t"),
+      .def("highlight", [](const ScreenView& s, double t) { return std::string(scenarios::to_string(s.get().highlight(t))); }, py::arg("t"),
            "The branch highlighted at row t: 'left', 'right' or 'none' (as samples.csv writes it).")
       .def_property_readonly("choice_straight", [](const ScreenView& s) { return s.get().choice_geometry().straight; },
                              "s, the CHOICE's straight part before the fork")

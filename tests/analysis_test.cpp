@@ -30,6 +30,7 @@ constexpr double kXTh = 0.3 * kXMax;        // m
 constexpr double kXComplete = 0.9 * kXMax;  // m
 constexpr double kDt = 0.001;               // s
 constexpr double kTimeTol = 1.5e-3;         // s: one sample, plus rounding
+constexpr Side kL = Side::kLeft, kR = Side::kRight, kNo = Side::kNone;
 
 // A two-partner window: partner p moves from 0 to side·X_MAX along a ramp that starts at
 // start[p] and lasts 0.5 s; the cursor is their mean; forces push toward each side.
@@ -46,10 +47,10 @@ ChoiceRecord ramp_record(std::array<double, 2> start, std::array<Side, 2> side, 
     double mean = 0.0, mean_v = 0.0;
     for (int p = 0; p < 2; ++p) {
       const double u = std::clamp((t - start[p]) / 0.5, 0.0, 1.0);
-      w.position[p].push_back(side[p] * kXMax * u);
-      w.force[p].push_back(u > 0 && u < 1 ? side[p] * 0.5 : 0.0);
-      mean += 0.5 * side[p] * kXMax * u;
-      mean_v += (u > 0 && u < 1) ? 0.5 * side[p] * kXMax / 0.5 : 0.0;
+      w.position[p].push_back(sign(side[p]) * kXMax * u);
+      w.force[p].push_back(u > 0 && u < 1 ? sign(side[p]) * 0.5 : 0.0);
+      mean += 0.5 * sign(side[p]) * kXMax * u;
+      mean_v += (u > 0 && u < 1) ? 0.5 * sign(side[p]) * kXMax / 0.5 : 0.0;
     }
     w.cursor.push_back(mean);
     w.cursor_velocity.push_back(mean_v);
@@ -60,14 +61,14 @@ ChoiceRecord ramp_record(std::array<double, 2> start, std::array<Side, 2> side, 
 
 TEST(ScoreChoice, StartTimesFirstCrossingCompletionAndLeaderFollowTheDefinitions) {
   // Both go right; partner 1 starts 0.2 s earlier.
-  ChoiceRecord r = ramp_record({0.8, 0.6}, {1, 1}, {1, 1});
+  ChoiceRecord r = ramp_record({0.8, 0.6}, {kR, kR}, {kR, kR});
   score_choice(r, kXTh, kXComplete);
-  EXPECT_EQ(r.chosen, 1);
+  EXPECT_EQ(r.chosen, kR);
   // A ramp of 25 mm over 0.5 s crosses 7.5 mm 0.15 s after it starts.
   EXPECT_NEAR(r.start_time[0], 0.95, kTimeTol);
   EXPECT_NEAR(r.start_time[1], 0.75, kTimeTol);
   EXPECT_NEAR(r.first_crossing_time, 0.75, kTimeTol);
-  EXPECT_EQ(r.first_crossing_side, 1);
+  EXPECT_EQ(r.first_crossing_side, kR);
   // The cursor (mean) reaches 22.5 mm when the later ramp is 80 % done: 0.8 + 0.4 s.
   EXPECT_NEAR(r.completion_time, 1.2, kTimeTol);
   EXPECT_EQ(r.leader, 1);  // both told right: the first to start leads
@@ -76,26 +77,26 @@ TEST(ScoreChoice, StartTimesFirstCrossingCompletionAndLeaderFollowTheDefinitions
 TEST(ScoreChoice, InOppoTheLeaderIsThePartnerWhoseSideWasTaken) {
   // Told opposite sides; partner 0 yields: both end right, partner 0 starts first (left),
   // then turns. Modelled as: partner 1 goes right early; partner 0 follows later.
-  ChoiceRecord r = ramp_record({0.9, 0.7}, {1, 1}, {-1, 1});
+  ChoiceRecord r = ramp_record({0.9, 0.7}, {kR, kR}, {kL, kR});
   score_choice(r, kXTh, kXComplete);
-  EXPECT_EQ(r.chosen, 1);
+  EXPECT_EQ(r.chosen, kR);
   EXPECT_EQ(r.leader, 1);
   // Had the earlier starter been told the other side, it would still not lead.
-  ChoiceRecord q = ramp_record({0.7, 0.9}, {1, 1}, {-1, 1});
+  ChoiceRecord q = ramp_record({0.7, 0.9}, {kR, kR}, {kL, kR});
   score_choice(q, kXTh, kXComplete);
   EXPECT_EQ(q.leader, 1);
 }
 
 TEST(ScoreChoice, AStartAtTheSameTickLeavesTheLeadToPartnerZero) {
   // Both told right, both start together: partner 0 (the human in HRP) leads.
-  ChoiceRecord r = ramp_record({0.8, 0.8}, {1, 1}, {1, 1});
+  ChoiceRecord r = ramp_record({0.8, 0.8}, {kR, kR}, {kR, kR});
   score_choice(r, kXTh, kXComplete);
   ASSERT_EQ(r.start_time[0], r.start_time[1]);
   EXPECT_EQ(r.leader, 0);
 }
 
 TEST(ScoreChoice, RmsIsTheDistanceToTheTargetPath) {
-  ChoiceRecord r = ramp_record({0.8, 0.8}, {1, 1}, {1, 1});
+  ChoiceRecord r = ramp_record({0.8, 0.8}, {kR, kR}, {kR, kR});
   for (double& x : r.window.cursor) x = 0.004;  // 4 mm off a target at 0
   score_choice(r, kXTh, kXComplete);
   EXPECT_NEAR(r.rms, 0.004, 1e-15);
@@ -118,7 +119,7 @@ ChoiceRecord min_jerk_leader(double onset, double T) {
   ChoiceRecord r;
   r.condition = Condition::kHfop;
   r.partners = 2;
-  r.told = {1, 0};
+  r.told = {kR, kNo};
   r.decision_type = DecisionType::kOne;
   ChoiceWindow& w = r.window;
   w.dt = kDt;
@@ -156,7 +157,7 @@ TEST(RobotFit, MovementTimeAndStartTimeOfMinimumJerkLeadersAreRecovered) {
   EXPECT_NEAR(f.start_mean_s, crossing_mean, 2 * kDt);
   EXPECT_DOUBLE_EQ(f.start_sd_s, f.leader_sd_s);
   // An uninformed leader is not a sample of the informed start.
-  records[0].told = {0, 0};
+  records[0].told = {kNo, kNo};
   EXPECT_EQ(fit_robot(records, {}, sc, {}).n, 3);
 }
 
@@ -194,7 +195,7 @@ TEST(RobotFit, BodyStiffnessGivesTheRobotAloneTheHumansBodyError) {
 }
 
 TEST(Predictors, ValuesFollowThePapersFormulas) {
-  const ChoiceRecord r = ramp_record({0.2, 0.2}, {1, 1}, {1, 1});
+  const ChoiceRecord r = ramp_record({0.2, 0.2}, {kR, kR}, {kR, kR});
   // Cursor = 25 mm × (t − 0.2)/0.5 on [0.2, 0.7].
   EXPECT_NEAR(predictor_value(r, Predictor::kXT, 0.0, 0.45), kXMax * 0.5, 1e-4);
   EXPECT_NEAR(predictor_value(r, Predictor::kXM, 0.2, 0.7), kXMax * 0.5, 1e-4);
@@ -210,7 +211,7 @@ TEST(Predictors, GridSearchFindsTheEarliestWindowThatPredicts) {
   // Half the choices go left, half right; moves start at 0.5 s: XT predicts from 0.55 s on.
   std::vector<ChoiceRecord> rs;
   for (int i = 0; i < 20; ++i) {
-    const Side s = i % 2 ? 1 : -1;
+    const Side s = i % 2 ? kR : kL;
     ChoiceRecord r = ramp_record({0.5, 0.5}, {s, s}, {s, s});
     r.dyad = i % 4;
     score_choice(r, kXTh, kXComplete);
@@ -244,7 +245,7 @@ TEST(Extract, ScriptedAgentsAloneChooseTheirOwnHighlight) {
   const auto records = extract_choices(log, sc);
   ASSERT_EQ(records.size(), 2u * 3u);  // two subjects, three choices
   for (const ChoiceRecord& r : records) {
-    const Side expected = r.told[0] != 0 ? r.told[0] : 1;  // scripted default: right
+    const Side expected = r.told[0] != kNo ? r.told[0] : kR;  // scripted default: right
     EXPECT_EQ(r.chosen, expected);
     EXPECT_EQ(r.first_crossing_side, expected);
     EXPECT_EQ(r.partners, 1);
@@ -277,11 +278,11 @@ TEST(Extract, CriteriaOfScriptedAgentsAreTheirSamplesByDefinition) {
     while (log.samples[first].time <= c.start + 1e-9) ++first;  // a sample at the start, to rounding, is not after it
     ASSERT_LE(first + n, log.samples.size());
     double crossing = kNaN, sum = 0.0;
-    const int chosen = side_of(log.samples[first + n - 1].cursor[h]);
+    const Side chosen = side_of(log.samples[first + n - 1].cursor[h]);
     for (size_t k = first; k < first + n; ++k) {
       const scenarios::TrialSample& x = log.samples[k];
       if (std::isnan(crossing) && std::abs(x.position[h]) > x_th) crossing = x.time - c.start;
-      const double target = !x.path.forked ? x.path.centre : chosen < 0 ? x.path.left : x.path.right;
+      const double target = !x.path.forked ? x.path.centre : chosen == kL ? x.path.left : x.path.right;
       sum += (x.cursor[h] - target) * (x.cursor[h] - target);
     }
     EXPECT_EQ(r.chosen, chosen);
