@@ -57,18 +57,18 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
   for (const ChoiceRecord& r : records) {
     if (r.condition != controllers::Condition::kHfop || (r.training && !sc.analysis.include_training)) continue;
     if (r.decision_type == scenarios::DecisionType::kOne) {
-      const int informed = r.told[0] != 0 ? 0 : 1;
-      if (r.told[1 - informed] == 0 && std::isfinite(r.start_time[0]) && std::isfinite(r.start_time[1]))
+      const int informed = r.told[0] != Side::kNone ? 0 : 1;
+      if (r.told[1 - informed] == Side::kNone && std::isfinite(r.start_time[0]) && std::isfinite(r.start_time[1]))
         one_later.push_back(r.start_time[1 - informed] - r.start_time[informed]);
     }
     if (r.leader < 0) continue;
     const int l = r.leader;
-    if (r.told[l] == 0 || r.told[l] != r.chosen || !std::isfinite(r.start_time[l])) continue;
+    if (r.told[l] == Side::kNone || r.told[l] != r.chosen || !std::isfinite(r.start_time[l])) continue;
     leaders.push_back(r.start_time[l]);
     // The leader's own handle reaching the completion threshold, after its start.
     const std::vector<double>& x = r.window.position[l];
     for (size_t k = 0; k < x.size(); ++k)
-      if (r.window.time(k) > r.start_time[l] && x[k] * r.chosen >= x_done) {
+      if (r.window.time(k) > r.start_time[l] && x[k] * sign(r.chosen) >= x_done) {
         reaches.push_back((r.window.time(k) - r.start_time[l]) / (u_done - u_start));
         break;
       }
@@ -87,12 +87,12 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
   // The paper's "starting time" is the crossing of X_TH (its Fig. of the First Crossing
   // parameter), and its robot's trajectory starts at a time drawn "based on the average and
   // standard deviation of the human behavior data": the leaders' crossing times, as they are.
-  f.start_time_mean_s = f.leader_mean_s;
-  f.start_time_sd_s = f.leader_sd_s;
+  f.start_mean_s = f.leader_mean_s;
+  f.start_sd_s = f.leader_sd_s;
   f.one_pairs = static_cast<int>(one_later.size());
-  f.one_extra_delay_s = f.one_pairs >= 2 ? std::max(0.0, summarize(one_later).mean) : sc.robot.one_extra_delay_s;
+  f.uninformed_wait_s = f.one_pairs >= 2 ? std::max(0.0, summarize(one_later).mean) : sc.robot.uninformed_wait;
   f.choice_stiffness_N_m = sc.humans["stiffness"].mean;
-  f.body_stiffness_N_m = sc.robot.body_stiffness_N_m;
+  f.body_stiffness_N_m = sc.robot.body_stiffness;
   if (!alone_body_rms.empty()) {
     f.alone_body_rms_m = summarize(alone_body_rms).mean;
     f.body_stiffness_N_m = fit_body_stiffness(robot_body_rms, f.alone_body_rms_m);
