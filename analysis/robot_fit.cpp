@@ -101,6 +101,15 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
   return f;
 }
 
+void apply_fit(const RobotFit& f, agents::RobotParams& robot) {
+  robot.movement_time = f.movement_time_s;
+  robot.choice_stiffness = f.choice_stiffness_N_m;
+  robot.body_stiffness = f.body_stiffness_N_m;
+  robot.start_mean = f.start_mean_s;
+  robot.start_sd = f.start_sd_s;
+  robot.uninformed_wait = f.uninformed_wait_s;
+}
+
 std::vector<double> body_tracking_rms(const scenarios::TrialLog& log) {
   std::vector<double> out;
   for (int u = 0; u < log.topology.group_count; ++u) {

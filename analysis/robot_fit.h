@@ -56,6 +56,10 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
 // The BODY tracking error (RMS of cursor − path centre over the BODY rows after the first
 // second, m) of each unit of a trial, in unit order.
 std::vector<double> body_tracking_rms(const scenarios::TrialLog& log);
+// Sets the robot.* values the fit gives (the keys below) in `robot`: the one place that
+// maps a fit onto the robot, for the run that fits it and for `trial --run`, which reads it
+// back from a batch replication's summary.json.
+void apply_fit(const RobotFit& f, agents::RobotParams& robot);
 // The robot.* keys the fit sets: a sweep over one of them would be overwritten in every cell.
 inline constexpr std::array<std::string_view, 6> kRobotFittedKeys = {
     "robot.start_mean",    "robot.start_sd",         "robot.uninformed_wait",

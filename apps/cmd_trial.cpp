@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/robot_fit.h"
+#include "analysis/summary_json.h"
 #include "apps/atomic_file.h"
 #include "apps/batch_dir.h"
 #include "apps/commands.h"
@@ -32,13 +34,13 @@ std::pair<scenarios::Scenario, scenarios::TrialSpec> trial_of_run(const std::fil
     const fs::path summary = replication_dir(run, r) / "summary.json";
     std::ifstream in(summary);
     if (!in) throw std::invalid_argument("--replication " + std::to_string(r) + ": no " + summary.string());
-    const nlohmann::json fit = nlohmann::json::parse(in, nullptr, false).value("robot_fit", nlohmann::json());
-    if (fit.is_object()) {  // the values complete() sets, as summary.json has them (round-trip precision)
-      sc.robot.movement_time = fit.at("movement_time_s").get<double>();
-      sc.robot.choice_stiffness = fit.at("choice_stiffness_N_m").get<double>();
-      sc.robot.body_stiffness = fit.at("body_stiffness_N_m").get<double>();
-      sc.robot.start_mean = fit.at("start_mean_s").get<double>();
-      sc.robot.start_sd = fit.at("start_sd_s").get<double>();
+    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(in, nullptr, false);
+    if (j.is_discarded()) throw std::invalid_argument(summary.string() + ": not JSON");
+    // The fit as the run applied it, read back through summary.json's one reader (its reals
+    // round-trip exactly).
+    const analysis::RunSummary s = analysis::to_summary(j);
+    if (s.run && s.run->robot_fit) {
+      analysis::apply_fit(*s.run->robot_fit, sc.robot);
       sc.validate();
     }
   } else if (r != 0) {

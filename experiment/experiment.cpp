@@ -95,12 +95,7 @@ Reproduction complete(const HumanPhase& phase, const scenarios::Scenario& sc, in
                               e.what() + ")",
                           phase.experiment.diverged);
     }
-    r.scenario.robot.movement_time = r.fit.movement_time_s;
-    r.scenario.robot.choice_stiffness = r.fit.choice_stiffness_N_m;
-    r.scenario.robot.body_stiffness = r.fit.body_stiffness_N_m;
-    r.scenario.robot.start_mean = r.fit.start_mean_s;
-    r.scenario.robot.start_sd = r.fit.start_sd_s;
-    r.scenario.robot.uninformed_wait = r.fit.uninformed_wait_s;
+    analysis::apply_fit(r.fit, r.scenario.robot);
     r.scenario.validate();
   }
   const Experiment robot = run_experiment(r.scenario, scenarios::make_agents(r.scenario, o.agents, partner), jobs,
