@@ -253,6 +253,26 @@ TEST(Human, WithoutInformationItFollowsAPartnerItFeelsLeaningWhenItsOwnStartCome
   EXPECT_LT(right_alone, seeds);
 }
 
+TEST(Human, AnUninformedSubjectJoinsAFeltLeanWithItsCatchUpReach) {
+  // As above, a partner leaning right when the uninformed subject's start comes (1.3 s). It
+  // follows with its catch-up reach (follow_time 0.2 s here), not with a planned reach
+  // (movement_time 0.8 s): 0.3 s after its start its intent is at the branch, and on the
+  // still handle it pushes at least stiffness · X_MAX (100 N/m · 25 mm = 2.5 N; the seen
+  // cursor, still at the centre, then adds its correction), where a 0.8 s reach would be a
+  // quarter of the way (0.7 N).
+  HumanTraits tr = starting_at(0.3);
+  tr.uninformed_wait = 0.0;
+  tr.follow_time = 0.2;
+  tr.movement_time = 0.8;
+  tr.stiffness = 100.0;
+  tr.force_limit = 5.0;
+  tr.noise_floor = tr.noise_fraction = tr.intent_noise = 0.0;
+  auto lean_right = [](double t) { return t > 1.1 ? -0.24 : 0.0; };  // N: goal 0.24 / 100 = 2.4 mm
+  const SubjectRun r = run_subject(tr, Side::kNone, 1700, still, lean_right);
+  ASSERT_EQ(r.mode, "following");
+  EXPECT_GT(r.force[1600], 2.3);  // N
+}
+
 TEST(Human, LeadingItDoesNotHoldBackAPartnerGoingItsWayFaster) {
   // Told "right", its own reach starts 0.45 s after the CHOICE start (1.45 s); from 1.46 s
   // a partner pulls on the still handle with 2 N, toward the right (its estimated goal then
