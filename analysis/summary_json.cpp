@@ -76,10 +76,13 @@ constexpr RobotFitField kRobotFitFields[] = {
     {"leader_start_sd_s", nullptr, &RobotFit::leader_sd_s},
     {"reaches", &RobotFit::reaches, nullptr},
     {"movement_time_s", nullptr, &RobotFit::movement_time_s},
-    {"start_mean_s", nullptr, &RobotFit::start_mean_s},
-    {"start_sd_s", nullptr, &RobotFit::start_sd_s},
+    // (start_time_*_s, one_extra_delay_s: the keys summary.json has always had, kept as
+    // issue 18 asks, although the robot.* keys they set are now start_mean, start_sd and
+    // uninformed_wait.)
+    {"start_time_mean_s", nullptr, &RobotFit::start_mean_s},
+    {"start_time_sd_s", nullptr, &RobotFit::start_sd_s},
     {"one_pairs", &RobotFit::one_pairs, nullptr},
-    {"uninformed_wait_s", nullptr, &RobotFit::uninformed_wait_s},
+    {"one_extra_delay_s", nullptr, &RobotFit::uninformed_wait_s},
     {"choice_stiffness_N_m", nullptr, &RobotFit::choice_stiffness_N_m},
     {"alone_body_rms_m", nullptr, &RobotFit::alone_body_rms_m},
     {"body_rms_m", nullptr, &RobotFit::body_rms_m},
