@@ -82,17 +82,19 @@ void Human::decide_initiative(double t, const Observation& obs) {
                                              : Cause::kPartnerInitiativeOtherSide;
     move_to(partner, t, obs, traits_.follow_time);
     go(cause);
-  } else if (t >= start_time_ && side_ != Side::kNone) {
+  } else if (t < start_time_) {
+    return;  // still waiting
+  } else if (side_ != Side::kNone) {
     move_to(side_, t, obs, traits_.movement_time);
     go(Cause::kStartTime);
-  } else if (t >= start_time_ && std::abs(off_centre) > 2.0 * perception_.partner_goal_sd()) {
+  } else if (std::abs(off_centre) > 2.0 * perception_.partner_goal_sd()) {
     // Without information, at its own start time, it feels its partner lean to one side:
     // the estimated goal is off the centre line by more than twice its posterior SD, short
     // of an initiative but clear of the noise. That partner is moving off: the subject joins
     // it as a follower, with its catch-up reach, and does not hold it back (below).
     move_to(side_of(off_centre), t, obs, traits_.follow_time);
     go(Cause::kPartnerLeaningUninformed);
-  } else if (t >= start_time_) {
+  } else {
     move_to(coin(rng_), t, obs, traits_.movement_time);  // nothing felt: either side
     go(Cause::kUninformedOwnChoice);
   }
