@@ -17,11 +17,12 @@ HumanMotor::HumanMotor(const HumanTraits& t, double dt)
       stiffness_(t.stiffness),
       damping_(t.damping),
       force_limit_(t.force_limit),
-      activation_tau_(t.activation_tau),
       noise_fraction_(t.noise_fraction),
       noise_floor_(t.noise_floor),
-      intent_noise_(t.intent_noise),
-      feedback_gain_(t.feedback_gain) {}
+      feedback_gain_(t.feedback_gain),
+      wander_decay_(std::exp(-dt / kWanderTime)),
+      wander_gain_(t.intent_noise * std::sqrt(1.0 - wander_decay_ * wander_decay_)),
+      activation_step_(1.0 - std::exp(-dt / t.activation_tau)) {}
 
 void HumanMotor::correct(double target, double seen_cursor) {
   correction_ += dt_ * (feedback_gain_ * (target - seen_cursor) - kCorrectionLeak * correction_);
@@ -29,10 +30,9 @@ void HumanMotor::correct(double target, double seen_cursor) {
 
 double HumanMotor::act(double aim, double hand_position, double hand_velocity, sim::Stream& rng) {
   // Exact discretization of an Ornstein-Uhlenbeck wander of SD intent_noise.
-  const double a = std::exp(-dt_ / kWanderTime);
-  wander_ = a * wander_ + intent_noise_ * std::sqrt(1.0 - a * a) * rng.normal();
+  wander_ = wander_decay_ * wander_ + wander_gain_ * rng.normal();
   intent_ = aim + correction_ + wander_;
-  equilibrium_ += (1.0 - std::exp(-dt_ / activation_tau_)) * (intent_ - equilibrium_);
+  equilibrium_ += activation_step_ * (intent_ - equilibrium_);
   double f = std::clamp(stiffness_ * (equilibrium_ - hand_position), -force_limit_, force_limit_);
   f += (noise_floor_ + noise_fraction_ * std::abs(f)) * rng.normal();
   return f - damping_ * hand_velocity;

@@ -28,8 +28,11 @@ class HumanMotor {
   double intent() const { return intent_; }  // m, last tick's intended position
 
  private:
-  double dt_, stiffness_, damping_, force_limit_, activation_tau_, noise_fraction_, noise_floor_,
-      intent_noise_, feedback_gain_;
+  double dt_, stiffness_, damping_, force_limit_, noise_fraction_, noise_floor_, feedback_gain_;
+  // Per-tick constants of the two first-order processes (exact discretizations over dt).
+  double wander_decay_;     // exp(−dt / 0.3 s)
+  double wander_gain_;      // m, intent_noise · √(1 − decay²): the wander keeps SD intent_noise
+  double activation_step_;  // 1 − exp(−dt / activation_tau)
   double correction_ = 0.0;   // m, integrated visual correction
   double intent_ = 0.0;       // m, the intended position (the neural command), last tick
   double equilibrium_ = 0.0;  // m, the activated intent: the hand's equilibrium point
