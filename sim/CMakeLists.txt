@@ -7,4 +7,5 @@ add_library(dyadsim_sim
   rig.cpp
 )
 target_include_directories(dyadsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dyadsim_sim PRIVATE PkgConfig::ODE PUBLIC random123)
+find_package(Boost REQUIRED)  # Boost.Random's normal distribution (random.cpp), header-only
+target_link_libraries(dyadsim_sim PRIVATE PkgConfig::ODE Boost::headers PUBLIC random123)

@@ -2,8 +2,8 @@
 
 #include <Random123/philox.h>
 
-#include <cmath>
-#include <numbers>
+#include <boost/random/normal_distribution.hpp>
+
 
 namespace dyadsim::sim {
 
@@ -44,19 +44,7 @@ double Stream::uniform() {
   return static_cast<double>((hi << 26) | lo) * 0x1.0p-53;
 }
 
-double Stream::normal() {
-  if (pos_.has_spare) {
-    pos_.has_spare = false;
-    return pos_.spare;
-  }
-  const double u1 = 1.0 - uniform();  // (0, 1]: log is finite
-  const double u2 = uniform();
-  const double r = std::sqrt(-2.0 * std::log(u1));
-  const double phi = 2.0 * std::numbers::pi * u2;
-  pos_.spare = r * std::sin(phi);
-  pos_.has_spare = true;
-  return r * std::cos(phi);
-}
+double Stream::normal() { return boost::random::normal_distribution<double>{}(*this); }
 
 std::uint32_t Stream::below(std::uint32_t n) {
   // Largest multiple of n that fits in 2^32; draws above it are rejected.

@@ -3,8 +3,9 @@
 // Every random draw in dyadsim comes from a Stream keyed by the scenario seed and a tuple
 // of integers naming who draws and for what (run, dyad, trial, purpose...). A stream's
 // n-th draw depends only on that key and n, never on how many other streams exist or on
-// which thread runs: results are identical whatever --jobs is. The uniform and normal
-// transforms are written here once, because <random>'s distributions differ between
+// which thread runs: results are identical whatever --jobs is. The uniform transform is
+// written here and the normal is Boost.Random's (its own code, the same with any standard
+// library, Debian 12's Boost 1.74), because <random>'s distributions differ between
 // standard libraries.
 #pragma once
 
@@ -41,7 +42,8 @@ class Stream {
   double uniform();
   // Uniform on [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  // Standard normal by Box-Muller on (0, 1] uniforms; pairs are cached.
+  // Standard normal: Boost.Random's ziggurat (Marsaglia & Tsang 2000) on this stream's
+  // words, about two words per draw.
   double normal();
   double normal(double mean, double sd) { return mean + sd * normal(); }
   // Bernoulli trial with probability p.
@@ -53,10 +55,14 @@ class Stream {
   struct Position {
     std::uint64_t block = 0;
     std::uint32_t used = 0;  // words of the current block already drawn
-    bool has_spare = false;
-    double spare = 0.0;
   };
   Position position() const { return pos_; }
+
+  // A uniform random bit generator of 32-bit words, for Boost.Random's distributions.
+  using result_type = std::uint32_t;
+  static constexpr result_type min() { return 0; }
+  static constexpr result_type max() { return 0xffffffffu; }
+  result_type operator()() { return next_u32(); }
   void set_position(const Position& p) { pos_ = p; refill(); }
 
  private:

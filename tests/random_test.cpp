@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <set>
 #include <vector>
@@ -55,6 +56,26 @@ TEST(Stream, UniformAndNormalMoments) {
   EXPECT_NEAR(sn2 / kDraws, 1.0, tol(std::sqrt(2.0)));
 }
 
+// The shape, not only two moments: the fraction of draws beyond 1, 2, 3 and 4 SD is the
+// normal's erfc(k/√2), and each side holds half of it (a ziggurat with a wrong table or tail
+// misses these).
+TEST(Stream, NormalHasTheNormalsTails) {
+  Stream s({.seed = 5});
+  std::array<int, 4> beyond{}, above{};
+  for (int i = 0; i < kDraws; ++i) {
+    const double n = s.normal();
+    for (int k = 1; k <= 4; ++k) {
+      beyond[k - 1] += std::abs(n) > k;
+      above[k - 1] += n > k;
+    }
+  }
+  for (int k = 1; k <= 4; ++k) {
+    const double p = std::erfc(k / std::sqrt(2.0));
+    EXPECT_NEAR(beyond[k - 1] / double(kDraws), p, tol(std::sqrt(p * (1 - p)))) << "beyond " << k << " SD";
+    EXPECT_NEAR(above[k - 1] / double(kDraws), p / 2, tol(std::sqrt(p / 2 * (1 - p / 2)))) << "above " << k << " SD";
+  }
+}
+
 TEST(Stream, BelowIsUniformOverItsRange) {
   Stream s({.seed = 3});
   std::vector<int> counts(3, 0);
@@ -65,7 +86,7 @@ TEST(Stream, BelowIsUniformOverItsRange) {
 
 TEST(Stream, PositionReplaysTheSameDraws) {
   Stream s({.seed = 11});
-  for (int i = 0; i < 5; ++i) s.normal();  // leaves a spare normal cached
+  for (int i = 0; i < 5; ++i) s.normal();  // stops inside a block of four words
   const Stream::Position p = s.position();
   std::vector<double> first;
   for (int i = 0; i < 9; ++i) first.push_back(s.normal());
