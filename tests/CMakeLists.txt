@@ -13,6 +13,7 @@ add_executable(dyadsim_tests
   task_test.cpp
   screen_test.cpp
   scenario_test.cpp
+  scenario_errors_test.cpp
   schema_test.cpp
   protocol_test.cpp
   trial_test.cpp

@@ -6,6 +6,7 @@
 #include "experiment/experiment.h"
 #include "scenarios/agent_factory.h"
 #include "tests/scenario_fixture.h"
+#include "tests/test_errors.h"
 
 #include <filesystem>
 #include <fstream>
@@ -15,11 +16,7 @@ namespace {
 
 using analysis::RunSummary;
 
-std::filesystem::path write_temp(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / name;
-  std::ofstream(p) << text;
-  return p;
-}
+using test::write_temp;
 
 std::string load_error(const std::string& text) {
   try {

@@ -13,20 +13,14 @@
 #include "analysis/summary_json.h"
 #include "experiment/experiment.h"
 #include "tests/scenario_fixture.h"
+#include "tests/test_errors.h"
 
 namespace dyadsim::experiment {
 namespace {
 
 using controllers::Condition;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 TEST(Sweep, AxesParseAndBadOnesAreNamed) {
   const SweepAxis a = parse_axis("robot.hold_time=0.2,0.3,0.4");
