@@ -91,7 +91,7 @@ void visit_fields(P& p, V&& v) {
     p.initiative_fraction);
   v("start_mean", {"s", Range::at_least(0.0), kFitted}, p.start_mean);
   v("start_sd", {"s", Range::at_least(0.0), kFitted}, p.start_sd);
-  v("uninformed_wait", {"s", Range::at_least(0.0), "paper: a greater starting time when uninformed; fitted from the humans (robot_fit.h), placeholder until then"},
+  v("uninformed_wait", {"s", Range::at_least(0.0), "paper: a greater starting time when uninformed; the humans' mean uninformed_wait (robot_fit.h), placeholder until then"},
     p.uninformed_wait);
   v("movement_time", {"s", Range::above(0.0), "fitted: the HFOP leaders' median reach (docs/robot.md); default ours"}, p.movement_time);
   v("body_stiffness", {"N/m", Range::left_open(0.0, 5000.0), "fitted: the robot alone tracks BODY with the humans' ALONE error (paper: lowered, not too perfect)"},

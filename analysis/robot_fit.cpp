@@ -90,7 +90,8 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
   f.start_mean_s = f.leader_mean_s;
   f.start_sd_s = f.leader_sd_s;
   f.one_pairs = static_cast<int>(one_later.size());
-  f.uninformed_wait_s = f.one_pairs >= 2 ? std::max(0.0, summarize(one_later).mean) : sc.robot.uninformed_wait;
+  if (!one_later.empty()) f.one_later_crossing_s = summarize(one_later).mean;
+  f.uninformed_wait_s = sc.humans["uninformed_wait"].mean;
   f.choice_stiffness_N_m = sc.humans["stiffness"].mean;
   f.body_stiffness_N_m = sc.robot.body_stiffness;
   if (!alone_body_rms.empty()) {

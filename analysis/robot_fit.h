@@ -24,9 +24,11 @@ namespace dyadsim::analysis {
 //  - BODY stiffness: the one at which the robot alone tracks BODY with the error of the
 //    humans alone (the paper's "not too perfect to be human"), searched by bisection on
 //    short robot-alone BODY runs of this replication (experiment/robot_probe.h);
-//  - later start without information: in the analysed HFOP ONE choices, how much later the
-//    uninformed partner crossed X_TH than the informed one (mean of the paired differences,
-//    at least 0; the paper's "greater starting time" of an uninformed robot);
+//  - later start without information (the paper's "greater starting time" of an uninformed
+//    robot): the humans' own, the population's mean uninformed_wait. The HFOP crossings
+//    cannot show it: the stiff coupling carries the uninformed partner across X_TH a tick or
+//    two after the informed one. That measured difference is reported beside it
+//    (one_later_crossing_s), not applied;
 //  - CHOICE stiffness: the humans' (the population's mean finger stiffness). The paper's
 //    robot is "designed to model human"; an impedance stiffer than its partner's would hold
 //    an initiating human back until it gives up, one softer would be dragged around.
@@ -38,8 +40,9 @@ struct RobotFit {
   int reaches = 0;                   // leaders the movement time came from
   double movement_time_s = 0.0;      // the robot's fitted movement time
   double start_mean_s = 0.0, start_sd_s = 0.0;  // the robot's fitted start
-  int one_pairs = 0;                 // HFOP ONE choices the later start came from
-  double uninformed_wait_s = 0.0;    // its later start when uninformed
+  int one_pairs = 0;                 // HFOP ONE choices with both partners' crossings
+  double one_later_crossing_s = 0.0; // their mean (uninformed − informed crossing), reported
+  double uninformed_wait_s = 0.0;    // its later start when uninformed: the humans' mean
   double choice_stiffness_N_m = 0.0;
   double alone_body_rms_m = 0.0;     // the humans' ALONE BODY error, the target
   double body_rms_m = 0.0;           // the robot's, at the fitted stiffness

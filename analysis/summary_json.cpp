@@ -82,6 +82,7 @@ constexpr RobotFitField kRobotFitFields[] = {
     {"start_time_mean_s", nullptr, &RobotFit::start_mean_s},
     {"start_time_sd_s", nullptr, &RobotFit::start_sd_s},
     {"one_pairs", &RobotFit::one_pairs, nullptr},
+    {"one_later_crossing_s", nullptr, &RobotFit::one_later_crossing_s},
     {"one_extra_delay_s", nullptr, &RobotFit::uninformed_wait_s},
     {"choice_stiffness_N_m", nullptr, &RobotFit::choice_stiffness_N_m},
     {"alone_body_rms_m", nullptr, &RobotFit::alone_body_rms_m},

@@ -2,7 +2,7 @@
 """What happens in HRP choices: for each human and its hidden robot (handles 0-2 and 1-3),
 who started first, how often the robot left its side under force (0.7 N held 0.2 s), and
 when the human decided, by decision type and by who was informed; over `dyadsim trial`
-runs of seeds 1..N. Used in docs/humans.md ("Issue 14, sixth step").
+runs of seeds 1..N. Used in docs/robot_condition.md ("Issue 14, sixth step").
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 scripts/hrp_choices.py N SCENARIO.yaml [key=value ...]
 SCENARIO.yaml: a reproduce folder's scenario.resolved.yaml, which holds the fitted robot.

@@ -161,20 +161,27 @@ TEST(RobotFit, MovementTimeAndStartTimeOfMinimumJerkLeadersAreRecovered) {
   EXPECT_EQ(fit_robot(records, {}, sc, {}).n, 3);
 }
 
-TEST(RobotFit, TheLaterStartWithoutInformationIsHowMuchLaterUninformedPartnersCrossInHfopOne) {
+TEST(RobotFit, TheLaterStartWithoutInformationIsTheHumansOwnBesideTheHfopCrossings) {
   // ONE choices: the informed leader reaches X_TH at s(u) = 0.3, u = 0.3898; the uninformed
-  // partner, dragged half as far, at s(u) = 0.6, u = 0.5537: (0.5537 − 0.3898)·T later.
+  // partner, dragged half as far, at s(u) = 0.6, u = 0.5537: (0.5537 − 0.3898)·T later,
+  // reported. The robot's later start is the humans' mean wait, whatever the crossings say.
   scenarios::Scenario sc;
+  sc.humans["uninformed_wait"].mean = 0.42;
   std::vector<ChoiceRecord> records;
   for (double T : {0.5, 0.5, 0.5, 1.5}) records.push_back(min_jerk_leader(0.7, T));
   RobotFit f = fit_robot(records, {}, sc, {});
   EXPECT_EQ(f.one_pairs, 4);
-  EXPECT_NEAR(f.uninformed_wait_s, (0.5537 - 0.3898) * (3 * 0.5 + 1.5) / 4, 2 * kDt);
-  // Not ONE: no sample, and the scenario's value is kept.
+  EXPECT_NEAR(f.one_later_crossing_s, (0.5537 - 0.3898) * (3 * 0.5 + 1.5) / 4, 2 * kDt);
+  EXPECT_EQ(f.uninformed_wait_s, 0.42);
+  agents::RobotParams robot;
+  apply_fit(f, robot);
+  EXPECT_EQ(robot.uninformed_wait, 0.42);
+  // Not ONE: no pair, and still the humans' wait.
   for (ChoiceRecord& r : records) r.decision_type = DecisionType::kSame;
   f = fit_robot(records, {}, sc, {});
   EXPECT_EQ(f.one_pairs, 0);
-  EXPECT_EQ(f.uninformed_wait_s, sc.robot.uninformed_wait);
+  EXPECT_EQ(f.one_later_crossing_s, 0.0);
+  EXPECT_EQ(f.uninformed_wait_s, 0.42);
 }
 
 TEST(RobotFit, BodyStiffnessGivesTheRobotAloneTheHumansBodyError) {
