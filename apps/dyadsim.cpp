@@ -1,92 +1,50 @@
 // dyadsim: the command line. Each subcommand lives in its own file (apps/cmd_*.cpp),
-// parses its options, calls the libraries and writes files.
+// parses its options, calls the libraries and writes files; cli_main.cpp parses and maps
+// the outcome to an exit code.
 //
-// Exit codes (README, "Exit codes"): 0 success, --help and --version; 1 regress found a
-// change; 2 bad input of any kind (a usage error, a bad scenario, an unreadable file);
-// 3 the simulation diverged or is unstable; others as each command documents.
-#include <CLI/CLI.hpp>
+// `render` is a program of its own, dyadsim-render beside this one (render_main.cpp):
+// OSMesa brings LLVM, whose loading costs about 75 ms of CPU at start-up, a quarter of a
+// whole 120 s HFOP trial, which every other command would pay.
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
-#include <sstream>
-#include <string>
+#include <string_view>
 
+#include "apps/cli_main.h"
 #include "apps/commands.h"
-#include "apps/provenance.h"
-#include "scenarios/scenario.h"
 
 namespace {
 
-constexpr int kBadInput = 2;
+constexpr char kRenderProgram[] = "dyadsim-render";
+constexpr int kCouldNotRun = 2;
 
-// The subcommands' names, comma-separated.
-std::string command_list(const CLI::App& app) {
-  std::string out;
-  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; }))
-    out += (out.empty() ? "" : ", ") + c->get_name();
-  return out;
+// `dyadsim render ...` becomes dyadsim-render with the very same arguments, in the same
+// process: its pid, signals, output and exit code are the command's.
+int run_render(char** argv) {
+  std::error_code ec;
+  const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path() / kRenderProgram;
+  ::execv(program.c_str(), argv);
+  std::cerr << "dyadsim: render runs " << program.string() << ", which could not be started: " << std::strerror(errno)
+            << '\n';
+  return kCouldNotRun;
 }
 
-bool is_command(const CLI::App& app, const std::string& name) {
-  return !app.get_subcommands([&](const CLI::App* c) { return c->check_name(name); }).empty();
-}
-
-// A message with every word longer than an echoed value may be cut (the option values
-// CLI11 and the commands quote) cut like one.
-std::string clip_words(const std::string& message) {
-  std::string out, word;
-  std::istringstream in(message);
-  for (char c; in.get(c);) {
-    if (c == ' ' || c == '\n') {
-      out += dyadsim::scenarios::clip_value(word) + c;
-      word.clear();
-    } else {
-      word += c;
-    }
-  }
-  return out + dyadsim::scenarios::clip_value(word);
+// Listed with the others; the command itself is dyadsim-render's.
+void add_render_entry(CLI::App& app) {
+  app.add_subcommand("render", "Run one trial and render what its subjects saw (OSMesa, no display needed; "
+                               "dyadsim render --help says more)");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"dyadsim: haptic co-manipulation testbed (Roche & Saint-Bauzel)"};
-  app.require_subcommand(1);
-  dyadsim::apps::set_command_line(argc, argv);
-  app.set_version_flag("--version", dyadsim::apps::version_line());
-  dyadsim::apps::add_probe_command(app);
-  dyadsim::apps::add_task_command(app);
-  dyadsim::apps::add_trial_command(app);
-  dyadsim::apps::add_scenario_command(app);
-  dyadsim::apps::add_reproduce_command(app);
-  dyadsim::apps::add_robot_command(app);
-  dyadsim::apps::add_human_command(app);
-  dyadsim::apps::add_render_command(app);
-  dyadsim::apps::add_calibrate_command(app);
-  dyadsim::apps::add_batch_command(app);
-  dyadsim::apps::add_sweep_command(app);
-  dyadsim::apps::add_merge_command(app);
-  dyadsim::apps::add_regress_command(app);
-  auto usage_error = [&](const std::string& message) {
-    std::cerr << "dyadsim: " << clip_words(message) << "\nRun with --help for more information.\n";
-    return kBadInput;
-  };
-  // The first word names a command; CLI11 alone would only say that one is required.
-  if (argc > 1 && argv[1][0] != '-' && !is_command(app, argv[1]))
-    return usage_error("unknown command '" + std::string(argv[1]) + "'; the commands are " + command_list(app));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {
-    return app.exit(e);  // --help, --version
-  } catch (const CLI::RuntimeError& e) {
-    return e.get_exit_code();  // a command that reported its own outcome (1, 3, ...)
-  } catch (const CLI::ParseError& e) {
-    std::string message = e.what();
-    if (e.get_name() == "RequiredError" && app.get_subcommands().empty())
-      message += "; the commands are " + command_list(app);
-    return usage_error(message);  // every usage error exits 2, not CLI11's 104-114
-  } catch (const std::exception& e) {
-    std::cerr << "dyadsim: " << clip_words(e.what()) << '\n';
-    return kBadInput;
-  }
-  return 0;
+  if (argc > 1 && std::string_view(argv[1]) == "render") return run_render(argv);
+  using namespace dyadsim::apps;
+  return run_cli(argc, argv,
+                 {add_probe_command, add_task_command, add_trial_command, add_scenario_command, add_reproduce_command,
+                  add_robot_command, add_human_command, add_render_entry, add_calibrate_command, add_batch_command,
+                  add_sweep_command, add_merge_command, add_regress_command});
 }

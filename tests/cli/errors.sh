@@ -88,6 +88,11 @@ for c in probe task trial reproduce robot human render calibrate batch sweep mer
   { grep -q "^Example: dyadsim " "$work/stdout" && grep -q "dyadsim $c " "$work/stdout"; } || {
     echo "FAIL no example in dyadsim $c --help"; failures=$((failures + 1)); }
 done
+# render is dyadsim-render, the program beside dyadsim: a dyadsim without it says so, exit 2.
+mkdir -p "$work/lone" && cp "$dyadsim" "$work/lone/dyadsim"
+built=$dyadsim dyadsim="$work/lone/dyadsim"
+expect 2 "dyadsim-render, which could not be started" -- render $S $out
+dyadsim=$built
 long=$(head -c 100000 /dev/zero | tr '\0' 7)
 expect 2 "characters)" -- trial $S --set "task.x_max=x$long" $out
 [ "$(wc -c < "$work/stderr")" -lt 1000 ] || { echo "FAIL a 100 kB value echoed whole"; failures=$((failures + 1)); }
