@@ -3,8 +3,8 @@
 // the outcome to an exit code.
 //
 // `render` is a program of its own, dyadsim-render beside this one (render_main.cpp):
-// OSMesa brings LLVM, whose loading costs about 75 ms of CPU at start-up, a quarter of a
-// whole 120 s HFOP trial, which every other command would pay.
+// OSMesa brings LLVM, whose loading every other command would pay: `dyadsim --version`
+// takes 25 ms of CPU without it, 83 ms with it (a 120 s HFOP trial, 0.2 s).
 #include <unistd.h>
 
 #include <cerrno>

@@ -4,7 +4,6 @@
 
 #include <boost/random/normal_distribution.hpp>
 
-
 namespace dyadsim::sim {
 
 namespace {
