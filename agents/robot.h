@@ -59,7 +59,7 @@ struct RobotParams {
   double initiative_fraction = 0.3;   // human initiative = cursor moved by this fraction
                                       // of the distance from its CHOICE-start position to the branch
   // Movement start from the CHOICE start ~ N(mean, sd), clamped at 0 (paper: fitted to the
-  // human data). Placeholders (a plausible human start) until fitted from simulated HFOP leaders.
+  // human data). Placeholders (a plausible human start) until fitted from simulated HFOP SAME leaders.
   double start_mean = 0.75;           // s
   double start_sd = 0.15;             // s
   double uninformed_wait = 0.3;       // s, later start when uninformed
@@ -83,7 +83,7 @@ struct RobotParams {
 template <sim::params_of<RobotParams> P, class V>
 void visit_fields(P& p, V&& v) {
   using sim::Range;
-  constexpr std::string_view kFitted = "fitted: the simulated HFOP leaders' crossing times (docs/robot.md)";
+  constexpr std::string_view kFitted = "fitted: the simulated HFOP SAME leaders' crossing times (docs/robot.md)";
   v("force_threshold", {"N", Range::above(0.0), "paper: F_threshold"}, p.force_threshold);
   v("hold_time", {"s", Range::at_least(0.0), "paper: ΔT_th"}, p.hold_time);
   v("initiative_fraction", {"", Range::left_open(0.0, 1.0), "paper: 30 % of the way to the branch",
@@ -93,7 +93,7 @@ void visit_fields(P& p, V&& v) {
   v("start_sd", {"s", Range::at_least(0.0), kFitted}, p.start_sd);
   v("uninformed_wait", {"s", Range::at_least(0.0), "paper: a greater starting time when uninformed; the humans' mean uninformed_wait (robot_fit.h), placeholder until then"},
     p.uninformed_wait);
-  v("movement_time", {"s", Range::above(0.0), "fitted: the HFOP leaders' median reach (docs/robot.md); default ours"}, p.movement_time);
+  v("movement_time", {"s", Range::above(0.0), "fitted: the HFOP SAME leaders' median reach (docs/robot.md); default ours"}, p.movement_time);
   v("body_stiffness", {"N/m", Range::left_open(0.0, 5000.0), "fitted: the robot alone tracks BODY with the humans' ALONE error (paper: lowered, not too perfect)"},
     p.body_stiffness);
   v("choice_stiffness", {"N/m", Range::left_open(0.0, 5000.0), "fitted: the population's mean finger stiffness (docs/robot.md)"},

@@ -61,7 +61,11 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
       if (r.told[1 - informed] == Side::kNone && std::isfinite(r.start_time[0]) && std::isfinite(r.start_time[1]))
         one_later.push_back(r.start_time[1 - informed] - r.start_time[informed]);
     }
-    if (r.leader < 0) continue;
+    // The start and the reach come from SAME choices only: both partners told the same side,
+    // so nothing holds the leader back. In ONE the uninformed partner's drag, and in OPPO the
+    // stand-off, delay the leader's crossing; the robot has its own rules for those (its later
+    // start without information, its force threshold), which would otherwise count twice.
+    if (r.decision_type != scenarios::DecisionType::kSame || r.leader < 0) continue;
     const int l = r.leader;
     if (r.told[l] == Side::kNone || r.told[l] != r.chosen || !std::isfinite(r.start_time[l])) continue;
     leaders.push_back(r.start_time[l]);
@@ -77,7 +81,7 @@ RobotFit fit_robot(const std::vector<ChoiceRecord>& records, const std::vector<d
   f.n = static_cast<int>(leaders.size());
   f.reaches = static_cast<int>(reaches.size());
   if (f.n < 2 || f.reaches < 1)
-    throw std::invalid_argument("robot fit: " + std::to_string(f.n) + " informed HFOP leader(s) with a start time and " +
+    throw std::invalid_argument("robot fit: " + std::to_string(f.n) + " informed HFOP SAME leader(s) with a start time and " +
                                 std::to_string(f.reaches) +
                                 " with a completed reach, 2 and 1 needed: more dyads or choices, or --no-robot-fit");
   const SampleStats s = summarize(leaders);

@@ -14,11 +14,13 @@ namespace dyadsim::analysis {
 
 // The robot's free parameters fitted from the human-human data, as the paper did ("based on
 // the average and standard deviation of the human behavior data"), from the analysed HFOP
-// leaders that were told the side the dyad took (docs/robot.md, "Fitted from the humans"):
+// SAME leaders that were told the side the dyad took: both partners informed alike, nothing
+// holds the leader back, where in ONE and OPPO the partner's drag or the stand-off would be
+// counted twice beside the robot's own rules for them (docs/robot.md, "Fitted from the humans"):
 //  - movement time: each leader's own reach, from its start (X_TH, 30 % of X_MAX) to the
 //    completion threshold (90 % of X_MAX), is the part of a minimum-jerk reach between the
 //    two fractions; the robot's movement time is the median over the leaders (a median: a
-//    leader held back in a conflict reaches late, and is no measure of a reach);
+//    leader held back by its partner's wander reaches late, and is no measure of a reach);
 //  - start time: the leaders' crossing times, mean and SD, as the paper's "starting time"
 //    (the crossing of X_TH); the robot's trajectory starts at a draw from them;
 //  - BODY stiffness: the one at which the robot alone tracks BODY with the error of the

@@ -114,13 +114,14 @@ TEST(ScoreChoice, RmsIsTheDistanceToTheTargetPath) {
 }
 
 // An HFOP choice whose leader (partner 0, told its side) reaches along a minimum-jerk
-// movement of duration T from `onset`; the follower is dragged along, half as far.
-ChoiceRecord min_jerk_leader(double onset, double T) {
+// movement of duration T from `onset`; the follower (told the same side in SAME, nothing
+// in ONE) is dragged along, half as far.
+ChoiceRecord min_jerk_leader(double onset, double T, DecisionType type = DecisionType::kSame) {
   ChoiceRecord r;
   r.condition = Condition::kHfop;
   r.partners = 2;
-  r.told = {kR, kNo};
-  r.decision_type = DecisionType::kOne;
+  r.told = {kR, type == DecisionType::kOne ? kNo : kR};
+  r.decision_type = type;
   ChoiceWindow& w = r.window;
   w.dt = kDt;
   w.t0 = kDt;
@@ -159,6 +160,16 @@ TEST(RobotFit, MovementTimeAndStartTimeOfMinimumJerkLeadersAreRecovered) {
   // An uninformed leader is not a sample of the informed start.
   records[0].told = {kNo, kNo};
   EXPECT_EQ(fit_robot(records, {}, sc, {}).n, 3);
+  // Nor is a leader in ONE, dragged by an uninformed partner, or in OPPO, held in a
+  // stand-off: the robot's own rules model those. Only SAME leaders count, for both fits.
+  records[0] = min_jerk_leader(0.6, 0.5);
+  records[1] = min_jerk_leader(0.2, 0.5, DecisionType::kOne);
+  records[2] = min_jerk_leader(0.2, 0.5, DecisionType::kOppo);
+  records[2].told = {kR, kL};
+  const RobotFit same = fit_robot(records, {}, sc, {});
+  EXPECT_EQ(same.n, 2);
+  EXPECT_EQ(same.reaches, 2);
+  EXPECT_NEAR(same.start_mean_s, (0.6 + 0.3898 * 0.5 + 0.7 + 0.3898 * 1.5) / 2, 2 * kDt);
 }
 
 TEST(RobotFit, TheLaterStartWithoutInformationIsTheHumansOwnBesideTheHfopCrossings) {
@@ -168,7 +179,9 @@ TEST(RobotFit, TheLaterStartWithoutInformationIsTheHumansOwnBesideTheHfopCrossin
   scenarios::Scenario sc;
   sc.humans["uninformed_wait"].mean = 0.42;
   std::vector<ChoiceRecord> records;
-  for (double T : {0.5, 0.5, 0.5, 1.5}) records.push_back(min_jerk_leader(0.7, T));
+  for (double T : {0.5, 0.5, 0.5, 1.5}) records.push_back(min_jerk_leader(0.7, T, DecisionType::kOne));
+  records.push_back(min_jerk_leader(0.7, 0.5));  // a SAME leader, which the start fit needs
+  records.push_back(min_jerk_leader(0.8, 0.5));
   RobotFit f = fit_robot(records, {}, sc, {});
   EXPECT_EQ(f.one_pairs, 4);
   EXPECT_NEAR(f.one_later_crossing_s, (0.5537 - 0.3898) * (3 * 0.5 + 1.5) / 4, 2 * kDt);

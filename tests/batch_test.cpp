@@ -59,9 +59,7 @@ TEST(Batch, ReplicationsCsvHasARowPerReplicationAndFigureOrFinding) {
 }
 
 TEST(Batch, ReplicationsDifferAndEachIsReproducible) {
-  scenarios::Scenario sc = test::short_scenario();
-  sc.protocol.dyads = 1;
-  sc.protocol.robot_alone_trials = 1;
+  const scenarios::Scenario sc = test::robot_fit_scenario();
   const Reproduction r0 = reproduce(sc, {.jobs = 2}), r0b = reproduce(sc, {.jobs = 1});
   const Reproduction r1 = reproduce(sc, {.jobs = 2, .replication = 1});
   EXPECT_EQ(to_json(r0.analysis.summary).dump(), to_json(r0b.analysis.summary).dump());
@@ -70,9 +68,7 @@ TEST(Batch, ReplicationsDifferAndEachIsReproducible) {
 }
 
 TEST(Batch, ReusedHumanTrialsGiveTheSameResultAsRecomputingForRobotKeys) {
-  scenarios::Scenario base = test::short_scenario();
-  base.protocol.dyads = 1;
-  base.protocol.robot_alone_trials = 1;
+  const scenarios::Scenario base = test::robot_fit_scenario();
   scenarios::Scenario cell = base;
   scenarios::apply_override(cell, "robot.force_threshold=0.4");
   scenarios::apply_override(cell, "robot.hold_time=0.3");

@@ -162,7 +162,7 @@ TEST(Calibration, ATargetIsTheMeanOverTheReplications) {
 // With the robot conditions, an evaluation is the replication `reproduce` runs: the robot
 // is fitted from the candidate's own HFOP humans.
 TEST(Calibration, WithTheRobotConditionsAnEvaluationIsAWholeReproduction) {
-  const scenarios::Scenario sc = one_dyad();
+  const scenarios::Scenario sc = test::robot_fit_scenario();
   CalibrationSpec spec = crossing_time_search(1);
   spec.targets[0] = CalibrationTarget{.summary = "/dominance/human_lead_fraction", .value = 0.66};
   spec.conditions = {controllers::Condition::kHfop, controllers::Condition::kAlone, controllers::Condition::kHrp,

@@ -24,8 +24,7 @@ std::vector<json> sample(int n, double mean, double sd, std::uint32_t index) {
 }
 
 TEST(Regress, FigureTableHoldsEveryNumberBooleanAndFindingOfEachReplication) {
-  scenarios::Scenario sc = test::short_scenario();
-  sc.protocol.dyads = 1;
+  const scenarios::Scenario sc = test::robot_fit_scenario();
   const auto s0 = to_json(experiment::reproduce(sc, {.jobs = 2, .replication = 0}).analysis.summary),
              s1 = to_json(experiment::reproduce(sc, {.jobs = 2, .replication = 1}).analysis.summary);
   const FigureTable t = figure_table({s0, s1});

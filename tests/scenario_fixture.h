@@ -13,4 +13,15 @@ inline scenarios::Scenario short_scenario() {
   return s;
 }
 
+// The smallest replication the robot fit reliably has data for (smoke.yaml's shape): two
+// dyads, four choices a trial of which two SAME, so four HFOP SAME leaders where it needs two.
+inline scenarios::Scenario robot_fit_scenario() {
+  scenarios::Scenario s = short_scenario();
+  s.protocol.dyads = 2;
+  s.protocol.robot_alone_trials = 1;
+  s.task.choices_per_trial = 4;
+  s.task.decision_weights = {2.0, 1.0, 1.0};
+  return s;
+}
+
 }  // namespace dyadsim::test

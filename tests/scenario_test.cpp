@@ -23,7 +23,7 @@ using testing::ThrowsMessage;
 
 // Constants, in one place.
 constexpr std::size_t kKeyCount = 49 + 2 * agents::kTraitCount + 12;    // fields of a Scenario, counted by hand from the headers
-constexpr int kSmokeChoices = 3;         // smoke.yaml: one fork of each decision type
+constexpr int kSmokeChoices = 4;         // smoke.yaml: two SAME forks, one ONE, one OPPO
 constexpr double kOdd = 0.1 + 0.2;       // 0.30000000000000004: needs all 17 digits
 const std::filesystem::path kScenarioDir = std::filesystem::path(DYADSIM_SOURCE_DIR) / "scenarios";
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -215,9 +215,9 @@ TEST(Scenario, PaperScenarioLoads) {
   EXPECT_EQ(s.rig.handle.handle_radius, 0.09);
 }
 
-TEST(Scenario, SmokeScenarioIsSmallWithOneForkOfEachType) {
+TEST(Scenario, SmokeScenarioIsSmallWithEveryForkTypeAndTwoSame) {
   const Scenario s = load_scenario_file(kScenarioDir / "smoke.yaml");
-  EXPECT_EQ(s.protocol.dyads, 1);
+  EXPECT_EQ(s.protocol.dyads, 2);  // the robot fit's SAME leaders (smoke.yaml's comment)
   EXPECT_EQ(s.protocol.trials_per_condition, 2);
   EXPECT_EQ(s.protocol.robot_alone_trials, 1);
   EXPECT_LE(s.task.trial_duration, 30.0);
@@ -227,14 +227,14 @@ TEST(Scenario, SmokeScenarioIsSmallWithOneForkOfEachType) {
   const Task task = Task::generate(s.task, {s.seed, 0, 0, 0, sim::StreamPurpose::kTask});
   std::array<int, 3> count{};
   for (const Choice& c : task.choices()) ++count[static_cast<std::size_t>(c.type)];
-  EXPECT_EQ(count, (std::array<int, 3>{1, 1, 1}));
+  EXPECT_EQ(count, (std::array<int, 3>{2, 1, 1}));
 }
 
 // The arithmetic in smoke.yaml's and regress.yaml's opening comments.
 TEST(Scenario, SmokeAndRegressCommentsGiveTheirBodyDuration) {
   const Scenario smoke = load_scenario_file(kScenarioDir / "smoke.yaml");
   EXPECT_NEAR(smoke.task.choice_duration(), 4.7, 1e-12);
-  EXPECT_NEAR(smoke.task.body_duration(), 2.725, 1e-12);
+  EXPECT_NEAR(smoke.task.body_duration(), 1.24, 1e-12);
   const Scenario regress = load_scenario_file(kScenarioDir / "regress.yaml");
   EXPECT_NEAR(regress.task.choice_duration(), 4.7, 1e-12);
   EXPECT_NEAR(regress.task.body_duration(), 3.11, 0.005);

@@ -105,9 +105,7 @@ TEST(Sweep, CsvHasOneRowPerCellAndAPowerColumnPerFinding) {
 
 // The shared human trials give each cell what running it alone gives, for any jobs.
 TEST(Sweep, RobotOnlyGridSharesTheHumanTrialsAndChangesNoResult) {
-  scenarios::Scenario base = test::short_scenario();
-  base.protocol.dyads = 1;
-  base.protocol.robot_alone_trials = 1;
+  const scenarios::Scenario base = test::robot_fit_scenario();
   const SweepPlan p = plan_sweep(base, {parse_axis("robot.force_threshold=0.4,0.9")});
   ASSERT_TRUE(p.robot_only);
   // cell_done (progress) once per cell and replication, in order with one job, in any with two.

@@ -139,7 +139,7 @@ batch)
   expect 3 "diverged" "$dyadsim" batch $S $V --no-robot-fit -n 2 --out dv2
   test ! -e dv2/aggregate.json || fail "aggregate of diverged replications"
   run batch $S $V --no-robot-fit --keep-going -n 2 --out dv2
-  grep -q "8 trial(s) in 2 replication(s) diverged" dv2/aggregate.md || fail "aggregate.md does not count the diverged trials"
+  grep -q "14 trial(s) in 2 replication(s) diverged" dv2/aggregate.md || fail "aggregate.md does not count the diverged trials"
   expect 3 "no baseline written" "$dyadsim" regress $S $V --no-robot-fit -n 2 --baseline base.json --update
   test ! -e base.json || fail "a baseline of diverged trials was written"
   echo "batch: killed at every phase and resumed identically; -n 1 refused; divergence exits 3" ;;

@@ -101,8 +101,10 @@ def test_reproduce_with_a_partner_factory(dyadsim):
         return Spring()
 
     two = dyadsim.reproduce(sc, jobs=2, partner=factory)
-    assert sorted(made) == [("d00-t5-HRP", "HRP", 2), ("d00-t5-HRP", "HRP", 3), ("robot00", "ROBOT_ALONE", 0)]
-    assert two.summary["robot_fit"] is None and two.summary["choices_recorded"]["HRP"] == 12
+    assert sorted(made) == [("d00-t5-HRP", "HRP", 2), ("d00-t5-HRP", "HRP", 3), ("d01-t5-HRP", "HRP", 2),
+                            ("d01-t5-HRP", "HRP", 3), ("robot00", "ROBOT_ALONE", 0)]
+    # Proportional to dyads × choices a trial: smoke.yaml's 2 × 4 where 1 × 3 recorded 12.
+    assert two.summary["robot_fit"] is None and two.summary["choices_recorded"]["HRP"] == 32
     one = dyadsim.reproduce(sc, jobs=1, partner=lambda trial, handle: Spring())
     assert one.summary == two.summary  # one Python call at a time, whatever the jobs
     paper = dyadsim.reproduce(sc, jobs=2, fit_robot=False)
