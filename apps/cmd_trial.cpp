@@ -1,6 +1,7 @@
 // dyadsim trial: one whole trial of a condition, logged.
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -14,6 +15,7 @@
 #include "apps/scenario_options.h"
 #include "scenarios/agent_factory.h"
 #include "scenarios/protocol.h"
+#include "scenarios/samples_writer.h"
 #include "scenarios/trial.h"
 #include "scenarios/trial_io.h"
 
@@ -98,25 +100,26 @@ void add_trial_command(CLI::App& app) {
                             : std::pair{o->scenario.resolve(), scenarios::TrialSpec{}};
     if (!o->run) spec = scenarios::single_trial(s.seed, *controllers::condition_from_string(o->condition));
     OutputSet out(o->out, "trial", scenarios::to_yaml(s) + (o->run ? "\n--trial " + spec.name() : ""));
-    // CSV samples stream to the file as the trial runs (no memory for 120 000 rows); the
-    // file takes its name only once the trial is known to be good. HDF5 writes whole columns.
+    // CSV samples stream to the file as the trial runs (no memory for 120 000 rows), written
+    // on a thread of their own (samples_writer.h); the file takes its name only once the
+    // trial is known to be good. HDF5 writes whole columns.
     const bool h5 = o->samples_format == "h5";
     const std::filesystem::path samples = out / (h5 ? "samples.h5" : "samples.csv"),
                                 partial = samples.string() + ".partial";
     std::ofstream samples_os;
+    std::optional<scenarios::SamplesCsvWriter> writer;
     scenarios::TrialOptions options{.keep_samples = o->samples};
     if (o->samples && !h5) {
       samples_os.open(partial, std::ios::binary | std::ios::trunc);
       if (!samples_os) throw std::runtime_error("cannot open " + partial.string() + " for writing");
-      options.sample_sink = [&samples_os, header = true](const scenarios::TrialLog& chunk) mutable {
-        scenarios::write_samples_csv_rows(chunk, samples_os, header);
-        header = false;
-      };
+      writer.emplace(samples_os);
+      options.sample_sink = [&writer](const scenarios::TrialLog& chunk) { writer->push(chunk); };
     }
     const scenarios::TrialLog log = scenarios::run_trial(
         s, spec, scenarios::make_agents(s, o->scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel),
         options);
     if (o->samples && !h5) {
+      writer->finish();
       samples_os.close();
       if (!samples_os) throw std::runtime_error("error while writing " + partial.string());
       if (!log.ok()) std::filesystem::remove(partial);  // a diverged or unstable trial writes no data

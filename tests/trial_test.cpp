@@ -9,8 +9,10 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <streambuf>
 
 #include "scenarios/agent_factory.h"
+#include "scenarios/samples_writer.h"
 #include "scenarios/screen.h"
 #include "scenarios/trial_io.h"
 
@@ -260,6 +262,42 @@ TEST(Trial, ASampleSinkWritesTheSameFileInChunks) {
     EXPECT_EQ(streamed.samples_kept, whole.samples.size());
     EXPECT_EQ(events_csv(streamed), events_csv(whole));
   }
+}
+
+// dyadsim trial --samples formats on a thread of its own: the same bytes, and a write that
+// fails on that thread fails the trial's writer where the trial can see it.
+TEST(Trial, TheSamplesWriterThreadWritesTheSameFileAndReportsAFailedWrite) {
+  const Scenario sc = short_scenario();
+  const TrialSpec spec = single_trial(4, Condition::kHrp);
+  const TrialLog whole = run_trial(sc, spec, make_agents(sc), {.keep_samples = true});
+  std::ostringstream os;
+  {
+    SamplesCsvWriter writer(os);
+    TrialOptions options{.keep_samples = true, .sink_rows = 1000};
+    options.sample_sink = [&writer](const TrialLog& chunk) { writer.push(chunk); };
+    run_trial(sc, spec, make_agents(sc), options);
+    writer.finish();
+  }
+  EXPECT_EQ(os.str(), samples_csv(whole));
+
+  struct Full : std::streambuf {  // a disk that is full from the first byte
+    int_type overflow(int_type) override { return traits_type::eof(); }
+    std::streamsize xsputn(const char*, std::streamsize) override { return 0; }
+  } full;
+  std::ostream bad(&full);
+  bad.exceptions(std::ios::badbit);
+  SamplesCsvWriter writer(bad);
+  TrialOptions options{.keep_samples = true, .sink_rows = 1000};
+  options.sample_sink = [&writer](const TrialLog& chunk) { writer.push(chunk); };
+  EXPECT_THROW(
+      {
+        run_trial(sc, spec, make_agents(sc), options);
+        writer.finish();
+      },
+      std::ios_base::failure);
+  // And a writer dropped without finish() stops without waiting for its queue.
+  SamplesCsvWriter dropped(os);
+  dropped.push(whole);
 }
 
 TEST(Trial, SamplesAreKeptOnlyWhenAsked) {
