@@ -10,35 +10,28 @@ Rows: (decision type, human informed, robot informed, who started first, robot s
 switches under force) and the count of such choices; then the human's mean decision time
 (s after the robot's start when the robot started first, after the CHOICE start otherwise).
 """
-import collections, sys
-import dyadsim
+import collections
+from hrp_trace import hrp_choices, scenario_from_argv
 
-sc = dyadsim.Scenario.from_yaml(open(sys.argv[2]).read())
-for kv in sys.argv[3:]:
-    k, v = kv.split('=', 1)
-    sc.set(k, v)
+seeds, sc = scenario_from_argv()
 count, decided = collections.Counter(), collections.defaultdict(list)
-for seed in range(1, int(sys.argv[1]) + 1):
-    events = dyadsim.run_trial(sc, 'HRP', seed=seed).events
-    starts = [e for e in events if e['kind'] == 'choice_start']
-    for i, c in enumerate(starts):
-        t0, t1 = c['time_s'], starts[i + 1]['time_s'] if i + 1 < len(starts) else float('inf')
-        modes = [e for e in events if e['kind'] == 'mode' and t0 <= e['time_s'] < t1]
-        for human, robot in ((0, 2), (1, 3)):
-            hm = [e for e in modes if e['handle'] == human]
-            rm = [e for e in modes if e['handle'] == robot]
-            h_told = hm[0]['cause'] == 'choice ahead, informed'
-            r_told = c['decision_type'] != 'ONE' or not h_told
-            r_start = next((e['time_s'] - t0 for e in rm if e['cause'] == 'start time'), None)
-            r_saw = next((e['time_s'] - t0 for e in rm if e['cause'].startswith('human initiative')), None)
-            switches = sum(e['cause'].startswith('force') for e in rm)
-            first = 'robot' if r_start is not None and (r_saw is None or r_start < r_saw) else 'human'
-            key = (c['decision_type'], 'human informed' if h_told else 'human uninformed',
-                   'robot informed' if r_told else 'robot uninformed', first + ' first')
-            count[key + (f'{switches} switches',)] += 1
-            h_dec = next((e['time_s'] - t0 for e in hm[1:] if e['to'] in ('leading', 'following')), None)
-            if h_dec is not None:
-                decided[key].append(h_dec - r_start if first == 'robot' else h_dec)
+for c, modes in hrp_choices(sc, seeds):
+    t0 = c['time_s']
+    for human, robot in ((0, 2), (1, 3)):
+        hm = [e for e in modes if e['handle'] == human]
+        rm = [e for e in modes if e['handle'] == robot]
+        h_told = hm[0]['cause'] == 'choice ahead, informed'
+        r_told = c['decision_type'] != 'ONE' or not h_told
+        r_start = next((e['time_s'] - t0 for e in rm if e['cause'] == 'start time'), None)
+        r_saw = next((e['time_s'] - t0 for e in rm if e['cause'].startswith('human initiative')), None)
+        switches = sum(e['cause'].startswith('force') for e in rm)
+        first = 'robot' if r_start is not None and (r_saw is None or r_start < r_saw) else 'human'
+        key = (c['decision_type'], 'human informed' if h_told else 'human uninformed',
+               'robot informed' if r_told else 'robot uninformed', first + ' first')
+        count[key + (f'{switches} switches',)] += 1
+        h_dec = next((e['time_s'] - t0 for e in hm[1:] if e['to'] in ('leading', 'following')), None)
+        if h_dec is not None:
+            decided[key].append(h_dec - r_start if first == 'robot' else h_dec)
 for k in sorted(count):
     print(' | '.join(k), '|', count[k])
 for k in sorted(decided):

@@ -7,33 +7,25 @@ seeds 1..N. Used in docs/robot_condition.md ("Issue 14, eighth step").
 Usage: PYTHONPATH=build/python /usr/bin/python3 scripts/hrp_conflicts.py N SCENARIO.yaml [key=value ...]
 SCENARIO.yaml: a reproduce folder's scenario.resolved.yaml, which holds the fitted robot.
 """
-import collections, statistics, sys
-import dyadsim
+import collections, statistics
+from hrp_trace import hrp_choices, scenario_from_argv
 
-sc = dyadsim.Scenario.from_yaml(open(sys.argv[2]).read())
-for kv in sys.argv[3:]:
-    k, v = kv.split('=', 1)
-    sc.set(k, v)
+seeds, sc = scenario_from_argv()
 count, lag = collections.Counter(), collections.defaultdict(list)
-for seed in range(1, int(sys.argv[1]) + 1):
-    events = dyadsim.run_trial(sc, 'HRP', seed=seed).events
-    starts = [e for e in events if e['kind'] == 'choice_start']
-    for i, c in enumerate(starts):
-        if c['decision_type'] != 'OPPO':
+for c, modes in hrp_choices(sc, seeds):
+    if c['decision_type'] != 'OPPO':
+        continue
+    for human, robot in ((0, 2), (1, 3)):
+        moved = lambda h, to: next((e for e in modes if e['handle'] == h and e['to'] in to), None)
+        h, r = moved(human, ('leading', 'following')), moved(robot, ('leader', 'follower'))
+        if h is None or r is None:
             continue
-        t0, t1 = c['time_s'], starts[i + 1]['time_s'] if i + 1 < len(starts) else float('inf')
-        modes = [e for e in events if e['kind'] == 'mode' and t0 <= e['time_s'] < t1]
-        for human, robot in ((0, 2), (1, 3)):
-            moved = lambda h, to: next((e for e in modes if e['handle'] == h and e['to'] in to), None)
-            h, r = moved(human, ('leading', 'following')), moved(robot, ('leader', 'follower'))
-            if h is None or r is None:
-                continue
-            first = 'human' if h['time_s'] <= r['time_s'] else 'robot'
-            switched = any(e['handle'] == robot and (e['cause'] or '').startswith('force') for e in modes)
-            key = (f'{first} first', f"robot {r['to']} ({r['cause']})", 'robot left its side' if switched else 'no switch')
-            count[key] += 1
-            if first == 'human':
-                lag[key].append(r['time_s'] - h['time_s'])
+        first = 'human' if h['time_s'] <= r['time_s'] else 'robot'
+        switched = any(e['handle'] == robot and (e['cause'] or '').startswith('force') for e in modes)
+        key = (f'{first} first', f"robot {r['to']} ({r['cause']})", 'robot left its side' if switched else 'no switch')
+        count[key] += 1
+        if first == 'human':
+            lag[key].append(r['time_s'] - h['time_s'])
 for k in sorted(count):
     v = lag.get(k)
     print(' | '.join(k), '|', count[k], f'| robot starts {statistics.mean(v):.3f} s after the human' if v else '')
