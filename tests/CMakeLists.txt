@@ -21,6 +21,7 @@ add_executable(dyadsim_tests
   analysis_test.cpp
   summary_test.cpp
   report_test.cpp
+  dyad_test.cpp
   human_test.cpp
   population_test.cpp
   partner_estimate_test.cpp

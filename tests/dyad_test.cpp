@@ -1,0 +1,89 @@
+// The synthetic dyads against published findings on physically coupled human dyads that the
+// paper does not test (docs/humans.md, "Beyond the paper"). Nothing in the model is fitted to
+// them: they follow from the mechanisms (impedance around a wandering intent, motor noise,
+// the rigid coupling of HFOP), and these tests say they still do.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+
+#include "scenarios/agent_factory.h"
+#include "scenarios/protocol.h"
+#include "scenarios/trial.h"
+#include "tests/scenario_fixture.h"
+
+namespace dyadsim {
+namespace {
+
+using controllers::Condition;
+
+constexpr double kSettle = 2.0;  // s: the start, while the hands find the path, is left out
+constexpr int kDyads = 6;        // seeds 1..6, each a dyad of two subjects
+
+// One BODY-only trial of the seed's two subjects (the same persons in every condition).
+scenarios::TrialLog body_trial(std::uint64_t seed, Condition c) {
+  scenarios::Scenario sc = test::short_scenario();
+  sc.task.choices_per_trial = 0;
+  sc.seed = seed;
+  auto log = scenarios::run_trial(sc, scenarios::single_trial(seed, c), scenarios::make_agents(sc),
+                                  {.keep_samples = true});
+  EXPECT_TRUE(log.ok()) << log.diagnostics.what;
+  return log;
+}
+
+// m, RMS of the cursor handle h's holder sees against the path.
+double tracking_rms(const scenarios::TrialLog& log, int h) {
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& s : log.samples)
+    if (s.time > kSettle) sum += std::pow(s.cursor[h] - s.path.centre, 2), ++n;
+  return std::sqrt(sum / n);
+}
+
+// N, the mean over the trial of Σ|F| over the handles, and of |ΣF|.
+struct Forces {
+  double total = 0.0, net = 0.0;
+};
+Forces forces(const scenarios::TrialLog& log) {
+  Forces f;
+  int n = 0;
+  for (const auto& s : log.samples)
+    if (s.time > kSettle) {
+      f.total += std::abs(s.finger_force[0]) + std::abs(s.finger_force[1]);
+      f.net += std::abs(s.finger_force[0] + s.finger_force[1]);
+      ++n;
+    }
+  f.total /= n;
+  f.net /= n;
+  return f;
+}
+
+// Ganesh, Takagi, Osu, Yoshioka, Kawato & Burdet 2014, "Two is better than one: physical
+// interactions improve motor performance in humans" (Sci Rep 4:3824): coupled, each partner
+// tracks better than alone, the better partner too. Here the rigid coupling averages the two
+// subjects' independent intent wanders and motor noise.
+TEST(Dyad, TwoAreBetterThanOneBothPartnersTrackBetterCoupledThanAlone) {
+  for (std::uint64_t seed = 1; seed <= kDyads; ++seed) {
+    const double dyad = tracking_rms(body_trial(seed, Condition::kHfop), 0);
+    const auto alone = body_trial(seed, Condition::kAlone);
+    const double better = std::min(tracking_rms(alone, 0), tracking_rms(alone, 1));
+    EXPECT_LT(dyad, better) << "seed " << seed << ": the dyad " << dyad << " m against the better partner alone "
+                            << better << " m";
+  }
+}
+
+// Reed, Peshkin, Hartmann, Patton, Vishton & Grabowecky 2005 (IEEE ICORR); van der Wel,
+// Knoblich & Sebanz 2011 (J Exp Psychol Hum Percept Perform 37:1420): physically coupled
+// partners push against each other; most of their force cancels, and a dyad exerts more
+// force than its members alone for the same motion.
+TEST(Dyad, CoupledPartnersPushAgainstEachOther) {
+  for (std::uint64_t seed = 1; seed <= kDyads; ++seed) {
+    const Forces dyad = forces(body_trial(seed, Condition::kHfop));
+    const Forces alone = forces(body_trial(seed, Condition::kAlone));
+    EXPECT_LT(dyad.net, 0.5 * dyad.total) << "seed " << seed << ": most of the dyad's force cancels";
+    EXPECT_GT(dyad.total, 2.0 * alone.total) << "seed " << seed;
+  }
+}
+
+}  // namespace
+}  // namespace dyadsim
