@@ -21,6 +21,24 @@ controllers::Condition condition_of(const benchmark::State& state) {
   return controllers::kAllConditions[static_cast<size_t>(state.range(0))];
 }
 
+// A gentle hand on every handle, so friction and coupling are active: 0.3 N·sin(k·1e-3) at
+// tick k, handle i taking kShare[i] of it, turned on by a rotation each tick, so that no
+// std::sin (1-2 % of a tick) is timed.
+constexpr std::array<double, 4> kShare = {1.0, -1.0, 0.5, -0.5};
+class GentleHand {
+ public:
+  double force() const { return 0.3 * sin_k_; }  // N, this tick's
+  void next() {
+    const double sin_next = sin_k_ * c_ + cos_k_ * s_;
+    cos_k_ = cos_k_ * c_ - sin_k_ * s_;
+    sin_k_ = sin_next;
+  }
+
+ private:
+  const double c_ = std::cos(1e-3), s_ = std::sin(1e-3);
+  double sin_k_ = 0.0, cos_k_ = 1.0;
+};
+
 // The reference: the same world as the rig builds, stepped with nothing else.
 void BM_BareWorldStep(benchmark::State& state) {
   const controllers::Topology t = controllers::topology(condition_of(state));
@@ -33,25 +51,20 @@ void BM_BareWorldStep(benchmark::State& state) {
   state.SetLabel(std::string(controllers::to_string(t.condition)));
 }
 
-// The same reference with the bodies moving: each sector driven by BM_Tick's finger forces
-// (torque R_h·f), nothing else. ODE's own work depends on the state (the friction rows at
-// their bounds or not), so this is the part of tick / bare that is ODE's and not ours.
+// The same reference with the bodies moving: each sector driven by BM_Tick's hand (torque
+// R_h·f), nothing else. ODE's own work depends on the state (the friction rows at their
+// bounds or not), so this is the part of tick / bare that is ODE's and not ours.
 void BM_BareWorldStepDriven(benchmark::State& state) {
   const controllers::Topology t = controllers::topology(condition_of(state));
   const sim::RigParams p;
   sim::OdeWorld world;
   const sim::WorldBodies w = sim::add_rig_bodies(world.id(), p, t.layout.handles, t.layout.objects);
-  const double c = std::cos(1e-3), s = std::sin(1e-3);
-  const std::array<double, 4> share = {1.0, -1.0, 0.5, -0.5};  // as BM_Tick's {f, -f, f/2, -f/2}
-  double sin_k = 0.0, cos_k = 1.0;
+  GentleHand hand;
   for (auto _ : state) {
-    const double f = 0.3 * sin_k;
     for (size_t i = 0; i < w.handles.size(); ++i)
-      dBodyAddTorque(w.handles[i].sector, 0, 0, p.handle.handle_radius * share[i] * f);
+      dBodyAddTorque(w.handles[i].sector, 0, 0, p.handle.handle_radius * kShare[i] * hand.force());
     for (int k = 0; k < p.substeps; ++k) dWorldStep(world.id(), p.physics_dt());
-    const double next = sin_k * c + cos_k * s;
-    cos_k = cos_k * c - sin_k * s;
-    sin_k = next;
+    hand.next();
   }
   state.SetLabel(std::string(controllers::to_string(t.condition)));
 }
@@ -60,16 +73,11 @@ void BM_BareWorldStepDriven(benchmark::State& state) {
 void BM_Tick(benchmark::State& state) {
   const sim::RigParams p;
   controllers::ClosedLoop loop(p, controllers::ControlParams{}, condition_of(state), {.seed = 1});
-  // A gentle hand on every handle, so friction and coupling are active: 0.3 N·sin(k·1e-3),
-  // turned on by a rotation each tick, so that no std::sin (1-2 % of a tick) is timed.
-  const double c = std::cos(1e-3), s = std::sin(1e-3);
-  double sin_k = 0.0, cos_k = 1.0;
+  GentleHand hand;
   for (auto _ : state) {
-    const double f = 0.3 * sin_k;
-    benchmark::DoNotOptimize(loop.tick({f, -f, 0.5 * f, -0.5 * f}));
-    const double next = sin_k * c + cos_k * s;
-    cos_k = cos_k * c - sin_k * s;
-    sin_k = next;
+    const double f = hand.force();
+    benchmark::DoNotOptimize(loop.tick({kShare[0] * f, kShare[1] * f, kShare[2] * f, kShare[3] * f}));
+    hand.next();
   }
   state.counters["realtime_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * p.control_dt, benchmark::Counter::kIsRate);

@@ -4,6 +4,7 @@
 // the rigid coupling of HFOP), and these tests say they still do.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
