@@ -64,6 +64,7 @@ void add_trial_command(CLI::App& app) {
     bool samples = false;
     bool scripted = false;
     std::string samples_format = "csv";
+    int samples_gzip = 0;  // none: the fastest (docs/data.md)
     std::optional<std::filesystem::path> run;
     std::string trial;
     int replication = 0;
@@ -80,8 +81,12 @@ void add_trial_command(CLI::App& app) {
   o->scenario.add_to(*cmd);
   cmd->add_flag("--samples", o->samples, "Also write every 1 kHz sample");
   cmd->add_option("--samples-format", o->samples_format,
-                  "csv: samples.csv; h5: samples.h5, a gzip dataset per column with its unit (docs/data.md)")
+                  "csv: samples.csv; h5: samples.h5, a dataset per column with its unit (docs/data.md)")
       ->check(CLI::IsMember({"csv", "h5"}))
+      ->capture_default_str();
+  cmd->add_option("--samples-gzip", o->samples_gzip,
+                  "With --samples-format h5, its compression: 0 none (fastest), 1-9 shuffle and gzip at that level")
+      ->check(CLI::Range(0, 9))
       ->capture_default_str();
   cmd->add_flag("--scripted", o->scripted, "Scripted agents on every handle instead of the human and robot models");
   CLI::Option* run = cmd->add_option("--run", o->run,
@@ -95,36 +100,47 @@ void add_trial_command(CLI::App& app) {
   rep->needs(run);
   for (const char* own : {"--scenario", "--seed", "--set", "--condition"}) run->excludes(cmd->get_option(own));
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
-  cmd->callback([o] {
+  cmd->callback([o, cmd] {
+    if (cmd->count("--samples-gzip") && !(o->samples && o->samples_format == "h5"))
+      throw CLI::ValidationError("--samples-gzip", "only with --samples --samples-format h5");
     auto [s, spec] = o->run ? trial_of_run(*o->run, o->trial, o->replication)
                             : std::pair{o->scenario.resolve(), scenarios::TrialSpec{}};
     if (!o->run) spec = scenarios::single_trial(s.seed, *controllers::condition_from_string(o->condition));
     OutputSet out(o->out, "trial", scenarios::to_yaml(s) + (o->run ? "\n--trial " + spec.name() : ""));
-    // CSV samples stream to the file as the trial runs (no memory for 120 000 rows), written
+    // The samples stream to the file as the trial runs (no memory for 120 000 rows), written
     // on a thread of their own (samples_writer.h); the file takes its name only once the
-    // trial is known to be good. HDF5 writes whole columns.
+    // trial is known to be good.
     const bool h5 = o->samples_format == "h5";
     const std::filesystem::path samples = out / (h5 ? "samples.h5" : "samples.csv"),
                                 partial = samples.string() + ".partial";
     std::ofstream samples_os;
-    std::optional<scenarios::SamplesCsvWriter> writer;
+    std::optional<SamplesH5File> samples_h5;
+    std::optional<scenarios::SamplesWriter> writer;  // after its file: it stops first
     scenarios::TrialOptions options{.keep_samples = o->samples};
-    if (o->samples && !h5) {
-      samples_os.open(partial, std::ios::binary | std::ios::trunc);
-      if (!samples_os) throw std::runtime_error("cannot open " + partial.string() + " for writing");
-      writer.emplace(samples_os);
+    if (o->samples) {
+      if (h5) {
+        samples_h5.emplace(partial, o->samples_gzip);
+        writer.emplace([&samples_h5](const scenarios::Table& rows, bool) { samples_h5->append(rows); });
+      } else {
+        samples_os.open(partial, std::ios::binary | std::ios::trunc);
+        if (!samples_os) throw std::runtime_error("cannot open " + partial.string() + " for writing");
+        writer.emplace(scenarios::csv_rows(samples_os));
+      }
       options.sample_sink = [&writer](const scenarios::TrialLog& chunk) { writer->push(chunk); };
     }
     const scenarios::TrialLog log = scenarios::run_trial(
         s, spec, scenarios::make_agents(s, o->scripted ? scenarios::AgentKind::kScripted : scenarios::AgentKind::kModel),
         options);
-    if (o->samples && !h5) {
+    if (o->samples) {
       writer->finish();
-      samples_os.close();
-      if (!samples_os) throw std::runtime_error("error while writing " + partial.string());
+      if (h5) {
+        samples_h5->close();
+      } else {
+        samples_os.close();
+        if (!samples_os) throw std::runtime_error("error while writing " + partial.string());
+      }
       if (!log.ok()) std::filesystem::remove(partial);  // a diverged or unstable trial writes no data
     }
-    if (o->samples && h5 && log.ok()) write_samples_h5(scenarios::samples_table(log), partial);
     write_trial_head_set(log, s, out, "trial");
     write_file_atomic(out / "events.csv", [&](std::ostream& os) { scenarios::write_events_csv(log, os); });
     fault_point("trial", "samples");

@@ -2,11 +2,20 @@
 
 #include "scenarios/trial_io.h"
 
+#include <utility>
+
 namespace dyadsim::scenarios {
 
-SamplesCsvWriter::SamplesCsvWriter(std::ostream& os) : os_(os), thread_([this] { run(); }) {}
+SampleRowsWriter csv_rows(std::ostream& os) {
+  return [&os](const Table& rows, bool first) {
+    if (first) write_csv_header(rows, os);
+    write_csv_rows(rows, os);
+  };
+}
 
-SamplesCsvWriter::~SamplesCsvWriter() {
+SamplesWriter::SamplesWriter(SampleRowsWriter write) : write_(std::move(write)), thread_([this] { run(); }) {}
+
+SamplesWriter::~SamplesWriter() {
   if (!thread_.joinable()) return;
   {
     const std::lock_guard lock(mutex_);
@@ -15,25 +24,32 @@ SamplesCsvWriter::~SamplesCsvWriter() {
   stop();
 }
 
-void SamplesCsvWriter::push(const TrialLog& chunk) {
-  // Only what samples_table reads: not the events, which grow over the trial.
+void SamplesWriter::push(const TrialLog& chunk) {
+  // Only what samples_table reads: not the events, which grow over the trial. The copy goes
+  // into the storage of a chunk already written, so no new pages are touched.
   TrialLog part;
   part.topology = chunk.topology;
   part.dt = chunk.dt;
-  part.samples = chunk.samples;
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [this] { return queue_.size() < kQueued || error_; });
   if (error_) std::rethrow_exception(error_);
+  if (!spare_.empty()) {
+    part.samples = std::move(spare_.back());
+    spare_.pop_back();
+  }
+  lock.unlock();
+  part.samples.assign(chunk.samples.begin(), chunk.samples.end());
+  lock.lock();
   queue_.push_back(std::move(part));
   changed_.notify_all();
 }
 
-void SamplesCsvWriter::finish() {
+void SamplesWriter::finish() {
   stop();
   if (error_) std::rethrow_exception(error_);
 }
 
-void SamplesCsvWriter::stop() {
+void SamplesWriter::stop() {
   {
     const std::lock_guard lock(mutex_);
     done_ = true;
@@ -42,8 +58,8 @@ void SamplesCsvWriter::stop() {
   thread_.join();
 }
 
-void SamplesCsvWriter::run() {
-  for (bool header = true;; header = false) {
+void SamplesWriter::run() {
+  for (bool first = true;; first = false) {
     TrialLog part;
     {
       std::unique_lock lock(mutex_);
@@ -54,7 +70,9 @@ void SamplesCsvWriter::run() {
     }
     changed_.notify_all();  // room for the next chunk
     try {
-      write_samples_csv_rows(part, os_, header);
+      write_(samples_table(part), first);
+      const std::lock_guard lock(mutex_);
+      spare_.push_back(std::move(part.samples));
     } catch (...) {
       const std::lock_guard lock(mutex_);
       error_ = std::current_exception();

@@ -38,8 +38,8 @@ void Table::add_integer(std::string name, std::function<std::int64_t(std::size_t
       {.name = std::move(name), .type = Column::Type::kInteger, .missing = missing, .integer = std::move(f)});
 }
 
-void Table::add_text(std::string name, std::function<std::string_view(std::size_t)> f) {
-  columns.push_back({.name = std::move(name), .type = Column::Type::kText, .text = std::move(f)});
+void Table::add_text(std::string name, std::function<std::string_view(std::size_t)> f, std::size_t width) {
+  columns.push_back({.name = std::move(name), .type = Column::Type::kText, .width = width, .text = std::move(f)});
 }
 
 namespace {

@@ -33,6 +33,10 @@ struct Column {
   // An integer column's value that means "none" (a choice index of -1 outside a choice),
   // written as kMissing. Reals write NaN, texts the empty string, as kMissing.
   std::optional<std::int64_t> missing{};
+  // A text column's longest text when its texts come from a fixed set (the names of an
+  // enum's values), so a file of fixed-width texts can be laid out before its rows come
+  // (samples.h5 streamed); 0: any.
+  std::size_t width = 0;
   // The cell of a row; only the one of `type` is set.
   std::function<double(std::size_t)> real{};
   std::function<std::int64_t(std::size_t)> integer{};
@@ -46,7 +50,7 @@ struct Table {
   void add_real(std::string name, std::function<double(std::size_t)> f);
   void add_integer(std::string name, std::function<std::int64_t(std::size_t)> f,
                    std::optional<std::int64_t> missing = std::nullopt);
-  void add_text(std::string name, std::function<std::string_view(std::size_t)> f);
+  void add_text(std::string name, std::function<std::string_view(std::size_t)> f, std::size_t width = 0);
 };
 
 // The header, then one line per row. Reals in the shortest form that reads back to the

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <initializer_list>
 #include <ostream>
 #include <string>
 #include <utility>
@@ -16,6 +18,14 @@ void add_time_columns(Table& t, const std::vector<Row>& rows, double dt) {
   t.rows = rows.size();
   t.add_integer("tick", [&rows](std::size_t r) { return rows[r].tick; });
   t.add_real("time_s", [&rows, dt](std::size_t r) { return tick_time(rows[r].tick, dt); });
+}
+
+// The longest name of an enum's values: a text column's width (Column::width).
+template <class Enum>
+std::size_t longest_name(std::initializer_list<Enum> values) {
+  std::size_t n = 0;
+  for (Enum v : values) n = std::max(n, to_string(v).size());
+  return n;
 }
 
 }  // namespace
@@ -41,7 +51,8 @@ Table samples_table(const TrialLog& log) {
   t.add_real("path_centre_m", [&s](std::size_t r) { return s[r].path.centre; });
   t.add_real("path_left_m", [&s](std::size_t r) { return s[r].path.left; });
   t.add_real("path_right_m", [&s](std::size_t r) { return s[r].path.right; });
-  t.add_text("segment", [&s](std::size_t r) { return to_string(s[r].path.kind); });
+  t.add_text("segment", [&s](std::size_t r) { return to_string(s[r].path.kind); },
+             longest_name({SegmentKind::kBody, SegmentKind::kChoice}));
   t.add_integer("choice", [&s](std::size_t r) { return s[r].path.choice; }, -1);
   using Field = std::array<double, sim::kMaxHandles> TrialSample::*;
   static constexpr std::pair<const char*, Field> kPerHandle[] = {
@@ -51,10 +62,12 @@ Table samples_table(const TrialLog& log) {
   for (int h = 0; h < log.topology.layout.handles; ++h) {
     const std::string prefix = "h" + std::to_string(h) + "_";
     const std::string_view role = controllers::to_string(log.topology.roles[h]);
-    t.add_text(prefix + "role", [role](std::size_t) { return role; });
+    t.add_text(prefix + "role", [role](std::size_t) { return role; },
+               longest_name({controllers::Role::kHuman, controllers::Role::kRobot}));
     for (const auto& [name, field] : kPerHandle)
       t.add_real(prefix + name, [&s, h, field](std::size_t r) { return (s[r].*field)[h]; });
-    t.add_text(prefix + "highlight", [&s, h](std::size_t r) { return to_string(s[r].highlight[h]); });
+    t.add_text(prefix + "highlight", [&s, h](std::size_t r) { return to_string(s[r].highlight[h]); },
+               longest_name({Highlight::kNone, Highlight::kLeft, Highlight::kRight}));
   }
   return t;
 }

@@ -272,7 +272,7 @@ TEST(Trial, TheSamplesWriterThreadWritesTheSameFileAndReportsAFailedWrite) {
   const TrialLog whole = run_trial(sc, spec, make_agents(sc), {.keep_samples = true});
   std::ostringstream os;
   {
-    SamplesCsvWriter writer(os);
+    SamplesWriter writer(csv_rows(os));
     TrialOptions options{.keep_samples = true, .sink_rows = 1000};
     options.sample_sink = [&writer](const TrialLog& chunk) { writer.push(chunk); };
     run_trial(sc, spec, make_agents(sc), options);
@@ -286,7 +286,7 @@ TEST(Trial, TheSamplesWriterThreadWritesTheSameFileAndReportsAFailedWrite) {
   } full;
   std::ostream bad(&full);
   bad.exceptions(std::ios::badbit);
-  SamplesCsvWriter writer(bad);
+  SamplesWriter writer(csv_rows(bad));
   TrialOptions options{.keep_samples = true, .sink_rows = 1000};
   options.sample_sink = [&writer](const TrialLog& chunk) { writer.push(chunk); };
   EXPECT_THROW(
@@ -296,8 +296,28 @@ TEST(Trial, TheSamplesWriterThreadWritesTheSameFileAndReportsAFailedWrite) {
       },
       std::ios_base::failure);
   // And a writer dropped without finish() stops without waiting for its queue.
-  SamplesCsvWriter dropped(os);
+  SamplesWriter dropped(csv_rows(os));
   dropped.push(whole);
+}
+
+// samples.h5 lays its fixed-width text datasets out before the rows come, from each text
+// column's width: every text a trial writes fits it, in every condition.
+TEST(Trial, EveryTextOfTheSamplesFitsItsColumnsWidth) {
+  const Scenario sc = short_scenario();
+  for (const Condition c : {Condition::kHfop, Condition::kHrp, Condition::kAlone, Condition::kRobotAlone}) {
+    const TrialLog log = run_trial(sc, single_trial(2, c), make_agents(sc), {.keep_samples = true});
+    const Table t = samples_table(log);
+    int texts = 0;
+    for (const Column& col : t.columns) {
+      if (col.type != Column::Type::kText) continue;
+      ++texts;
+      ASSERT_GT(col.width, 0u) << col.name;
+      std::size_t widest = 0;
+      for (std::size_t r = 0; r < t.rows; ++r) widest = std::max(widest, col.text(r).size());
+      EXPECT_LE(widest, col.width) << col.name << " in " << to_string(c);
+    }
+    EXPECT_GE(texts, 3) << to_string(c);  // segment, and each handle's role and highlight
+  }
 }
 
 TEST(Trial, SamplesAreKeptOnlyWhenAsked) {

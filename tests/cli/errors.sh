@@ -41,6 +41,11 @@ expect 2 "heavy.yaml: rig.object.mass = 1e+308" -- trial --scenario "$work/heavy
 expect 3 "unstable" "rig.saturation_limit" -- trial $S --set coupling.pid.kd=1e6 --samples $out
 [ -e "$work/out/events.csv" ] || [ -e "$work/out/samples.csv" ] && { echo "FAIL data written by a saturated run"; failures=$((failures + 1)); }
 grep -q '"saturated": true' "$work/out/trial.json" || { echo "FAIL trial.json does not say saturated"; failures=$((failures + 1)); }
+expect 3 "unstable" -- trial $S --set coupling.pid.kd=1e6 --samples --samples-format h5 $out
+[ -e "$work/out/samples.h5" ] || [ -e "$work/out/samples.h5.partial" ] && { echo "FAIL samples.h5 written by a saturated run"; failures=$((failures + 1)); }
+# samples.h5's compression: a level 0-9, and only for samples.h5.
+expect 2 "--samples-gzip" "only with --samples --samples-format h5" -- trial $S --samples-gzip 1 $out
+expect 2 "--samples-gzip" "10" -- trial $S --samples --samples-format h5 --samples-gzip 10 $out
 
 # Silently accepted before.
 expect 2 "--seed" "'-1'" -- trial $S --seed -1 $out

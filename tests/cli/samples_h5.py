@@ -2,7 +2,9 @@
 """dyadsim trial --samples-format h5 holds samples.csv's columns and values: the same
 names in the same order, every real bit for bit (NaN where the CSV has NA), every integer
 (the dataset's `missing` where the CSV has NA), every text; a unit attribute per dataset;
-gzip. Usage: samples_h5.py DYADSIM SCENARIO WORKDIR (needs h5py)."""
+stored as they are by default, shuffled and gzip-compressed with --samples-gzip. The rows
+come in chunks of 4096 (scenarios/samples_writer.h), so the trial is longer than one.
+Usage: samples_h5.py DYADSIM SCENARIO WORKDIR (needs h5py)."""
 import csv
 import math
 import shutil
@@ -28,20 +30,31 @@ def text(v):
 def main(dyadsim, scenario, work):
     work = Path(work)
     shutil.rmtree(work, ignore_errors=True)
-    for fmt in ("csv", "h5"):
+    runs = {"csv": ["--samples-format", "csv"], "h5": ["--samples-format", "h5"],
+            "h5-gzip": ["--samples-format", "h5", "--samples-gzip", "1"]}
+    for name, args in runs.items():
         subprocess.run([dyadsim, "trial", "--condition", "HRP", "--scenario", scenario, "--seed", "3", "--samples",
-                        "--samples-format", fmt, "--out", str(work / fmt)], check=True, capture_output=True)
+                        *args, "--out", str(work / name)],
+                       check=True, capture_output=True)
     with open(work / "csv" / "samples.csv", newline="") as f:
         rows = list(csv.reader(f))
     header, body = rows[0], rows[1:]
+    assert len(body) > 2 * 4096, len(body)
     assert not (work / "h5" / "samples.csv").exists() and not (work / "csv" / "samples.h5").exists()
     n = 0
-    with h5py.File(work / "h5" / "samples.h5", "r") as h5:
+    for name, compression in (("h5", None), ("h5-gzip", "gzip")):
+        n += check(work / name / "samples.h5", header, body, compression)
+    print(f"{n} passed, 0 failed")
+
+
+def check(path, header, body, compression):
+    n = 0
+    with h5py.File(path, "r") as h5:
         assert text(h5.attrs["columns"]).split(",") == header
         assert list(h5) == sorted(header)  # a dataset per column, nothing else
         for i, name in enumerate(header):
             d = h5[name]
-            assert d.compression == "gzip" and d.shape == (len(body),), name
+            assert d.compression == compression and d.shape == (len(body),), name
             if name in UNITS:
                 assert text(d.attrs["unit"]) == UNITS[name], (name, d.attrs["unit"])
             values, cells = d[()], [r[i] for r in body]
@@ -54,7 +67,7 @@ def main(dyadsim, scenario, work):
             else:
                 assert [text(v) for v in values] == cells, name
             n += 1
-    print(f"{n} passed, 0 failed")
+    return n
 
 
 if __name__ == "__main__":
