@@ -6,6 +6,7 @@
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -32,12 +33,35 @@ using scenarios::Column;
 // of the deflate calls, 2.9 against 3.9 times a trial's CPU, and 1.7 % smaller.
 constexpr hsize_t kStoredChunkRows = 4096, kCompressedChunkRows = 16384;
 
+// The system's reason for the failed call, when HDF5's error stack holds one (its file
+// driver's "error message = 'No space left on device'"), else "".
+std::string system_reason() {
+  std::string reason;
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_DOWNWARD,
+      [](unsigned, const H5E_error2_t* e, void* out) -> herr_t {
+        const std::string_view desc = e->desc ? e->desc : "", key = "error message = '";
+        if (const auto at = desc.find(key); at != std::string_view::npos) {
+          const std::string_view rest = desc.substr(at + key.size());
+          *static_cast<std::string*>(out) = std::string(rest.substr(0, rest.find('\'')));
+        }
+        return 0;
+      },
+      &reason);
+  return reason;
+}
+
+[[noreturn]] void fail(const std::string& what) {
+  const std::string reason = system_reason();
+  throw std::runtime_error(reason.empty() ? what : what + ": " + reason);
+}
+
 // An HDF5 handle closed on scope exit; a negative id is the library's error.
 struct Id {
   hid_t id;
   herr_t (*close)(hid_t);
   Id(hid_t i, herr_t (*c)(hid_t), const std::string& what) : id(i), close(c) {
-    if (id < 0) throw std::runtime_error(what);
+    if (id < 0) fail(what);
   }
   Id(const Id&) = delete;
   Id& operator=(const Id&) = delete;
@@ -46,8 +70,12 @@ struct Id {
 };
 
 void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error(what);
+  if (status < 0) fail(what);
 }
+
+// HDF5 prints its error stack unless told not to, and in a thread-safe build (Debian's)
+// that setting is per thread: the samples are written on the samples writer's.
+void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
 void set_text_attribute(hid_t on, const char* name, const std::string& value, const std::string& what) {
   const Id type(H5Tcopy(H5T_C_S1), H5Tclose, what);
@@ -70,12 +98,17 @@ std::size_t text_width(const Column& c) { return std::max(c.width, scenarios::kM
 SamplesH5File::SamplesH5File(const std::filesystem::path& file, int gzip_level)
     : what_("cannot write " + file.string() + " (HDF5)"), gzip_level_(gzip_level) {
   if (gzip_level < 0 || gzip_level > 9) throw std::invalid_argument("samples.h5: gzip level " + std::to_string(gzip_level) + " is not 0-9");
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as exceptions, not prints
+  // HDF5 1.10 crashes at exit when a file's close has failed (a full disk), in the exit
+  // handler that closes what is still open (HDFGroup/hdf5 #2257, h5py #914). Without it,
+  // what is open at exit is left to the system; close() closes every id it opened.
+  H5dont_atexit();
+  quiet();
   file_ = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) throw std::runtime_error(what_);
+  if (file_ < 0) fail(what_);
 }
 
 SamplesH5File::~SamplesH5File() {
+  quiet();
   for (hid_t t : types_)
     if (t >= 0) H5Tclose(t);
   for (hid_t d : datasets_) H5Dclose(d);
@@ -124,6 +157,7 @@ void SamplesH5File::lay_out(const scenarios::Table& rows) {
 }
 
 void SamplesH5File::append(const scenarios::Table& rows) {
+  quiet();
   if (datasets_.empty()) lay_out(rows);
   if (rows.columns.size() != datasets_.size()) throw std::logic_error(what_ + ": the columns changed between chunks");
   if (rows.rows == 0) return;
@@ -166,13 +200,14 @@ void SamplesH5File::append(const scenarios::Table& rows) {
 }
 
 void SamplesH5File::close() {
+  quiet();
   bool ok = true;
   for (hid_t& t : types_)
     if (t >= 0) ok &= H5Tclose(std::exchange(t, -1)) >= 0;
   for (hid_t d : datasets_) ok &= H5Dclose(d) >= 0;
   datasets_.clear();
   if (file_ >= 0) ok &= H5Fclose(std::exchange(file_, -1)) >= 0;
-  if (!ok) throw std::runtime_error(what_);
+  if (!ok) fail(what_);
 }
 
 }  // namespace dyadsim::apps

@@ -201,9 +201,13 @@ disk)
   expect 2 "" "$dyadsim" trial $S --samples --out disk/t  # samples.csv does not fit
   grep -q "error while writing\|No space" err.log || { cat err.log; fail "no full-disk message"; }
   same t.before disk/t && clean disk/t
+  # samples.h5 too: the system's reason, no crash at exit (HDF5 1.10's handler, samples_h5.cpp).
+  expect 2 "" "$dyadsim" trial $S --samples --samples-format h5 --out disk/t
+  grep -q "(HDF5).*No space left on device" err.log || { cat err.log; fail "no full-disk message for samples.h5"; }
+  same t.before disk/t && clean disk/t
   expect 2 "" "$dyadsim" reproduce $S --out disk/r
   test ! -e disk/r || fail "a reproduce that did not fit left a folder"
   [ "$(ls -A disk | tr '\n' ' ')" = "t " ] || fail "disk holds $(ls -A disk)"
-  echo "disk: a full disk fails the command and leaves the previous set whole" ;;
+  echo "disk: a full disk fails the command (samples.csv, samples.h5, reproduce) and leaves the previous set whole" ;;
 *) echo "unknown mode $mode"; exit 2 ;;
 esac
