@@ -76,12 +76,6 @@ void write_events_csv(const TrialLog& log, std::ostream& os) { write_csv(events_
 
 void write_samples_csv(const TrialLog& log, std::ostream& os) { write_csv(samples_table(log), os); }
 
-void write_samples_csv_rows(const TrialLog& log, std::ostream& os, bool header) {
-  const Table t = samples_table(log);
-  if (header) write_csv_header(t, os);
-  write_csv_rows(t, os);
-}
-
 void write_trial_json(const TrialLog& log, const Scenario& sc, std::ostream& os) {
   nlohmann::ordered_json j;
   j["trial"] = log.spec.name();

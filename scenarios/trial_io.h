@@ -16,8 +16,6 @@ Table samples_table(const TrialLog& log);  // tick,time_s, the path at the curso
 
 void write_events_csv(const TrialLog& log, std::ostream& os);   // one row per event
 void write_samples_csv(const TrialLog& log, std::ostream& os);  // one row per tick
-// log.samples' rows only, with the header first if asked: for TrialOptions::sample_sink.
-void write_samples_csv_rows(const TrialLog& log, std::ostream& os, bool header);
 void write_trial_json(const TrialLog& log, const Scenario& sc, std::ostream& os);
 
 }  // namespace dyadsim::scenarios

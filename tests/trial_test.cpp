@@ -247,8 +247,9 @@ TEST(Trial, ASampleSinkWritesTheSameFileInChunks) {
     std::ostringstream os;
     std::size_t calls = 0, largest = 0;
     TrialOptions options{.keep_samples = true, .sink_rows = rows};
+    const SampleRowsWriter write = csv_rows(os);
     options.sample_sink = [&](const TrialLog& chunk) {
-      write_samples_csv_rows(chunk, os, calls++ == 0);
+      write(samples_table(chunk), calls++ == 0);
       largest = std::max(largest, chunk.samples.size());
     };
     TrialRunner runner(sc, spec, make_agents(sc), options);
