@@ -24,8 +24,14 @@ HumanMotor::HumanMotor(const HumanTraits& t, double dt)
       wander_gain_(t.intent_noise * std::sqrt(1.0 - wander_decay_ * wander_decay_)),
       activation_step_(1.0 - std::exp(-dt / t.activation_tau)) {}
 
+// A hand already pushing with all its force toward the error does not add to its intended
+// displacement (conditional integration, the usual anti-windup): otherwise a subject held
+// on the wrong branch of a conflict winds its correction up by centimetres, and after the
+// choice pushes at its limit against its partner for seconds.
 void HumanMotor::correct(double target, double seen_cursor) {
-  correction_ += dt_ * (feedback_gain_ * (target - seen_cursor) - kCorrectionLeak * correction_);
+  const double step = feedback_gain_ * (target - seen_cursor);
+  const bool winds_up = (step > 0.0 && saturated_ > 0) || (step < 0.0 && saturated_ < 0);
+  correction_ += dt_ * ((winds_up ? 0.0 : step) - kCorrectionLeak * correction_);
 }
 
 double HumanMotor::act(double aim, double hand_position, double hand_velocity, sim::Stream& rng) {
@@ -33,7 +39,9 @@ double HumanMotor::act(double aim, double hand_position, double hand_velocity, s
   wander_ = wander_decay_ * wander_ + wander_gain_ * rng.normal();
   intent_ = aim + correction_ + wander_;
   equilibrium_ += activation_step_ * (intent_ - equilibrium_);
-  double f = std::clamp(stiffness_ * (equilibrium_ - hand_position), -force_limit_, force_limit_);
+  const double elastic = stiffness_ * (equilibrium_ - hand_position);
+  saturated_ = elastic > force_limit_ ? 1 : elastic < -force_limit_ ? -1 : 0;
+  double f = std::clamp(elastic, -force_limit_, force_limit_);
   f += (noise_floor_ + noise_fraction_ * std::abs(f)) * rng.normal();
   return f - damping_ * hand_velocity;
 }

@@ -6,7 +6,8 @@
 // be unstable). The elastic force is capped at force_limit. Motor noise is
 // signal-dependent, noise_floor + noise_fraction·|F| (Harris & Wolpert 1998). The intent
 // also wanders slowly (intent_noise, an Ornstein-Uhlenbeck process of 0.3 s correlation),
-// and a slow integral of the seen tracking error (feedback_gain) corrects it.
+// and a slow integral of the seen tracking error (feedback_gain) corrects it; it does not
+// integrate further while the hand already pushes at its force limit toward the error.
 #pragma once
 
 #include "sim/random.h"
@@ -37,6 +38,7 @@ class HumanMotor {
   double intent_ = 0.0;       // m, the intended position (the neural command), last tick
   double equilibrium_ = 0.0;  // m, the activated intent: the hand's equilibrium point
   double wander_ = 0.0;       // m, intent noise (Ornstein-Uhlenbeck)
+  int saturated_ = 0;         // last tick's elastic force at +force_limit (1), −force_limit (−1), or not (0)
 };
 
 }  // namespace dyadsim::agents

@@ -86,5 +86,36 @@ TEST(Dyad, CoupledPartnersPushAgainstEachOther) {
   }
 }
 
+// The opposing force is small: a few tenths of a newton in tracking (Reed et al. 2005), far
+// from what a finger can push (the paper: efforts below 5 N). After a conflict the partners
+// do not stay locked against each other: the one held on the wrong branch has pushed at
+// its force limit, and its visual correction does not wind up meanwhile (human_motor.h).
+// Six dyads, 60 s HFOP trials of six OPPO choices each: in the BODY parts between them,
+// both push against each other with more than 1 N for under 8 % of the time on average
+// (measured: 3.1 %, 0.7-7.8 % by dyad; with a correction that winds up, 25 %, 8-42 %).
+TEST(Dyad, AfterAConflictThePartnersStopPushingAgainstEachOther) {
+  double share = 0.0;
+  for (std::uint64_t seed = 1; seed <= kDyads; ++seed) {
+    scenarios::Scenario sc = test::short_scenario();
+    sc.task.trial_duration = 60.0;
+    sc.task.choices_per_trial = 6;
+    sc.task.decision_weights = {0.0, 0.0, 1.0};  // OPPO only
+    sc.seed = seed;
+    const auto log = scenarios::run_trial(sc, scenarios::single_trial(seed, Condition::kHfop),
+                                          scenarios::make_agents(sc), {.keep_samples = true});
+    ASSERT_TRUE(log.ok()) << log.diagnostics.what;
+    int body = 0, locked = 0;
+    for (const auto& s : log.samples) {
+      if (s.time <= kSettle || s.path.kind != scenarios::SegmentKind::kBody) continue;
+      const double f0 = s.finger_force[0], f1 = s.finger_force[1];
+      ++body;
+      if (f0 * f1 < 0.0 && std::min(std::abs(f0), std::abs(f1)) > 1.0) ++locked;
+    }
+    ASSERT_GT(body, 0);
+    share += static_cast<double>(locked) / body / kDyads;
+  }
+  EXPECT_LT(share, 0.08) << "share of BODY time locked against each other above 1 N";
+}
+
 }  // namespace
 }  // namespace dyadsim

@@ -480,5 +480,29 @@ TEST(HumanMotor, NoiseGrowsWithTheForce) {
   }
 }
 
+TEST(HumanMotor, PushingAtItsLimitItDoesNotWindUpItsCorrection) {
+  // A subject held 5 cm off its target for 2 s, as on the losing branch of a conflict: it
+  // pushes at its force limit. Released on target, its push falls below half the limit
+  // within 1 s: the correction, stopped just past the limit, is forgotten at 1/s (about
+  // 0.75 s). One that kept winding up (2/s × 5 cm for 2 s) would take over 3 s.
+  HumanTraits tr;
+  tr.noise_floor = tr.noise_fraction = tr.intent_noise = 0.0;
+  HumanMotor m(tr, kDt);
+  sim::Stream rng({.seed = 3, .purpose = sim::StreamPurpose::kTest});
+  double f = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    m.correct(0.05, 0.0);
+    f = m.act(0.0, 0.0, 0.0, rng);
+  }
+  ASSERT_NEAR(f, tr.force_limit, 1e-9) << "held off its target, it pushes at its limit";
+  int released = 0;
+  while (f > 0.5 * tr.force_limit && released < 3000) {
+    m.correct(0.0, 0.0);
+    f = m.act(0.0, 0.0, 0.0, rng);
+    ++released;
+  }
+  EXPECT_LT(released * kDt, 1.0) << "s at over half its force limit after the release";
+}
+
 }  // namespace
 }  // namespace dyadsim::agents
