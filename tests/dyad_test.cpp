@@ -21,15 +21,20 @@ using controllers::Condition;
 constexpr double kSettle = 2.0;  // s: the start, while the hands find the path, is left out
 constexpr int kDyads = 6;        // seeds 1..6, each a dyad of two subjects
 
-// One BODY-only trial of the seed's two subjects (the same persons in every condition).
-scenarios::TrialLog body_trial(std::uint64_t seed, Condition c) {
-  scenarios::Scenario sc = test::short_scenario();
-  sc.task.choices_per_trial = 0;
+// One trial of the seed's two subjects (the same persons in every condition), samples kept.
+scenarios::TrialLog trial(scenarios::Scenario sc, std::uint64_t seed, Condition c) {
   sc.seed = seed;
   auto log = scenarios::run_trial(sc, scenarios::single_trial(seed, c), scenarios::make_agents(sc),
                                   {.keep_samples = true});
   EXPECT_TRUE(log.ok()) << log.diagnostics.what;
   return log;
+}
+
+// One BODY-only trial.
+scenarios::TrialLog body_trial(std::uint64_t seed, Condition c) {
+  scenarios::Scenario sc = test::short_scenario();
+  sc.task.choices_per_trial = 0;
+  return trial(sc, seed, c);
 }
 
 // m, RMS of the cursor handle h's holder sees against the path.
@@ -100,10 +105,7 @@ TEST(Dyad, AfterAConflictThePartnersStopPushingAgainstEachOther) {
     sc.task.trial_duration = 60.0;
     sc.task.choices_per_trial = 6;
     sc.task.decision_weights = {0.0, 0.0, 1.0};  // OPPO only
-    sc.seed = seed;
-    const auto log = scenarios::run_trial(sc, scenarios::single_trial(seed, Condition::kHfop),
-                                          scenarios::make_agents(sc), {.keep_samples = true});
-    ASSERT_TRUE(log.ok()) << log.diagnostics.what;
+    const auto log = trial(sc, seed, Condition::kHfop);
     int body = 0, locked = 0;
     for (const auto& s : log.samples) {
       if (s.time <= kSettle || s.path.kind != scenarios::SegmentKind::kBody) continue;
