@@ -13,6 +13,12 @@ agents::HumanTraits subject_traits(const Scenario& sc, int replication, int dyad
   return agents::draw_traits(sc.humans, rng);
 }
 
+std::unique_ptr<agents::Human> make_human(const Scenario& sc, const TrialSpec& spec, int handle, bool told_alone) {
+  const agents::HumanContext ctx{.subject = handle, .told_alone = told_alone, .dt = sc.rig.control_dt, .x_max = sc.task.x_max};
+  return std::make_unique<agents::Human>(subject_traits(sc, spec.replication, spec.dyad, handle), ctx,
+                                         sim::Stream(spec.key(sim::StreamPurpose::kAgent, static_cast<std::uint32_t>(handle))));
+}
+
 namespace {
 
 // The synthetic humans and the paper's robot.
@@ -20,12 +26,7 @@ AgentFactory model_agents(const Scenario& sc) {
   return [sc](const TrialSpec& spec, int handle, controllers::Role role) -> std::unique_ptr<agents::Agent> {
     if (role == controllers::Role::kRobot)
       return std::make_unique<agents::Robot>(sc.robot, sim::Stream(spec.key(sim::StreamPurpose::kRobot, static_cast<std::uint32_t>(handle))));
-    const agents::HumanContext ctx{.subject = handle,
-                                   .told_alone = spec.condition == controllers::Condition::kAlone,
-                                   .dt = sc.rig.control_dt,
-                                   .x_max = sc.task.x_max};
-    return std::make_unique<agents::Human>(subject_traits(sc, spec.replication, spec.dyad, handle), ctx,
-                                           sim::Stream(spec.key(sim::StreamPurpose::kAgent, static_cast<std::uint32_t>(handle))));
+    return make_human(sc, spec, handle, spec.condition == controllers::Condition::kAlone);
   };
 }
 

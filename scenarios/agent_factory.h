@@ -3,6 +3,7 @@
 // robot handles.
 #pragma once
 
+#include "agents/human.h"
 #include "scenarios/scenario.h"
 #include "scenarios/trial.h"
 
@@ -18,6 +19,10 @@ using PartnerFactory = std::function<std::unique_ptr<agents::Agent>(const TrialS
 // scenario.robot. kScripted: scripted agents everywhere. A `partner`, when given, holds
 // the robot handles instead, in either kind.
 AgentFactory make_agents(const Scenario& scenario, AgentKind kind = AgentKind::kModel, PartnerFactory partner = {});
+
+// The synthetic human on `handle` in this trial: subject `handle` of its dyad, with its own
+// stream. told_alone: it knows it has no partner (ALONE); make_agents sets it by condition.
+std::unique_ptr<agents::Human> make_human(const Scenario& scenario, const TrialSpec& spec, int handle, bool told_alone);
 
 // The traits of subject `subject` (0 or 1) of a dyad: the same in every trial.
 agents::HumanTraits subject_traits(const Scenario& scenario, int replication, int dyad, int subject);

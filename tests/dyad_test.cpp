@@ -119,5 +119,63 @@ TEST(Dyad, AfterAConflictThePartnersStopPushingAgainstEachOther) {
   EXPECT_LT(share, 0.08) << "share of BODY time locked against each other above 1 N";
 }
 
+// s, the mean time the cursor of handle h takes from X_TH (30 % of X_MAX) to the motion's
+// end (90 %) on the side it goes, over the trial's choices.
+double reach_time(const scenarios::TrialLog& log, const scenarios::Scenario& sc, int h) {
+  const double x_th = sc.analysis.initiative_fraction * sc.task.x_max;
+  const double x_done = sc.analysis.completion_fraction * sc.task.x_max;
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& e : log.events) {
+    if (e.kind != "choice_start") continue;
+    double crossed = -1.0, side = 0.0;
+    for (const auto& s : log.samples) {
+      if (s.time <= e.time) continue;
+      if (crossed < 0.0 && std::abs(s.cursor[h]) >= x_th) crossed = s.time, side = s.cursor[h] > 0.0 ? 1.0 : -1.0;
+      if (crossed >= 0.0 && s.cursor[h] * side >= x_done) {
+        sum += s.time - crossed, ++n;
+        break;
+      }
+    }
+  }
+  EXPECT_GT(n, 0);
+  return sum / n;
+}
+
+// Reed, Peshkin, Hartmann, Grabowecky, Patton & Vishton 2006, "Haptically linked dyads: are
+// two motor-control systems better than one?" (Psychol Sci 17:365): two people moving one
+// rigid crank to a target are faster than individuals. Here both subjects of a pair are
+// told the same side (SAME); alone, each reaches for it as a dyad's subject does (its drawn
+// start, its minimum-jerk reach: an ALONE subject told it is alone would track the branch
+// as drawn instead). Coupled, the follower aims at the leader's estimated goal carried
+// forward over its delays (human_perception.h), so the pair moves faster than its members.
+// Six dyads, 12 SAME choices each: coupled, the motion from X_TH to 90 % of X_MAX takes
+// 0.78-0.87 of the mean of the two alone (measured); a follower aiming at the goal as felt,
+// a haptic delay late, makes it 0.98-1.10 (the mutant follower-aims-at-the-felt-goal).
+TEST(Dyad, PairsReachFasterThanTheirMembersAlone) {
+  scenarios::Scenario sc = test::short_scenario();
+  sc.task.trial_duration = 120.0;
+  sc.task.choices_per_trial = 12;
+  sc.task.decision_weights = {1.0, 0.0, 0.0};  // SAME only
+  const scenarios::AgentFactory model = scenarios::make_agents(sc);
+  // The same subjects, but not told they are alone: they reach at their own start.
+  const scenarios::AgentFactory reaching = [&](const scenarios::TrialSpec& spec, int h, controllers::Role role) {
+    if (spec.condition != Condition::kAlone) return model(spec, h, role);
+    return std::unique_ptr<agents::Agent>(scenarios::make_human(sc, spec, h, /*told_alone=*/false));
+  };
+  for (std::uint64_t seed = 1; seed <= kDyads; ++seed) {
+    sc.seed = seed;
+    const auto run = [&](Condition c) {
+      auto log = scenarios::run_trial(sc, scenarios::single_trial(seed, c), reaching, {.keep_samples = true});
+      EXPECT_TRUE(log.ok()) << log.diagnostics.what;
+      return log;
+    };
+    const double dyad = reach_time(run(Condition::kHfop), sc, 0);
+    const auto alone = run(Condition::kAlone);
+    const double members = 0.5 * (reach_time(alone, sc, 0) + reach_time(alone, sc, 1));
+    EXPECT_LT(dyad, 0.95 * members) << "seed " << seed << ": the pair's motion " << dyad
+                                    << " s against its members' alone " << members << " s";
+  }
+}
 }  // namespace
 }  // namespace dyadsim
