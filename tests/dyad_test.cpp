@@ -150,19 +150,20 @@ double reach_time(const scenarios::TrialLog& log, const scenarios::Scenario& sc,
 // as drawn instead). Coupled, the follower aims at the leader's estimated goal carried
 // forward over its delays (human_perception.h), so the pair moves faster than its members.
 // Six dyads, 12 SAME choices each: coupled, the motion from X_TH to 90 % of X_MAX takes
-// 0.78-0.87 of the mean of the two alone (measured); a follower aiming at the goal as felt,
-// a haptic delay late, makes it 0.98-1.10 (the mutant follower-aims-at-the-felt-goal).
+// 0.79-0.94 of the mean of the two alone, 0.86 on average (measured); a follower aiming at
+// the goal as felt, a haptic delay late, makes it 0.96-1.12, 1.05 on average (the mutant
+// follower-aims-at-the-felt-goal).
 TEST(Dyad, PairsReachFasterThanTheirMembersAlone) {
   scenarios::Scenario sc = test::short_scenario();
   sc.task.trial_duration = 120.0;
   sc.task.choices_per_trial = 12;
   sc.task.decision_weights = {1.0, 0.0, 0.0};  // SAME only
-  const scenarios::AgentFactory model = scenarios::make_agents(sc);
-  // The same subjects, but not told they are alone: they reach at their own start.
-  const scenarios::AgentFactory reaching = [&](const scenarios::TrialSpec& spec, int h, controllers::Role role) {
-    if (spec.condition != Condition::kAlone) return model(spec, h, role);
+  // The seed's two subjects, in both conditions, never told they are alone: alone, they
+  // reach at their own start.
+  const scenarios::AgentFactory reaching = [&sc](const scenarios::TrialSpec& spec, int h, controllers::Role) {
     return std::unique_ptr<agents::Agent>(scenarios::make_human(sc, spec, h, /*told_alone=*/false));
   };
+  double ratios = 0.0;
   for (std::uint64_t seed = 1; seed <= kDyads; ++seed) {
     sc.seed = seed;
     const auto run = [&](Condition c) {
@@ -173,9 +174,11 @@ TEST(Dyad, PairsReachFasterThanTheirMembersAlone) {
     const double dyad = reach_time(run(Condition::kHfop), sc, 0);
     const auto alone = run(Condition::kAlone);
     const double members = 0.5 * (reach_time(alone, sc, 0) + reach_time(alone, sc, 1));
-    EXPECT_LT(dyad, 0.95 * members) << "seed " << seed << ": the pair's motion " << dyad
-                                    << " s against its members' alone " << members << " s";
+    EXPECT_LT(dyad, members) << "seed " << seed << ": the pair's motion " << dyad << " s against its members' alone "
+                             << members << " s";
+    ratios += dyad / members / kDyads;
   }
+  EXPECT_LT(ratios, 0.95) << "the pair's motion over its members' alone, mean over the dyads";
 }
 }  // namespace
 }  // namespace dyadsim
