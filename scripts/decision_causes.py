@@ -8,7 +8,7 @@ conditions; each is counted under the condition and decision type of its choices
 For each condition x decision type, every human's transition out of `waiting` (handles
 0 and 1: the humans, in HFOP and HRP alike) is counted by its cause (the decision table's
 vocabulary, docs/humans.md), and for those that started at their own start time, the mean
-time from the CHOICE start. Used in docs/robot_condition.md ("session 32"). Standard
+time from the CHOICE start. Used in docs/robot_condition.md and docs/robot_condition_dominance.md ("session 32"). Standard
 library only.
 """
 import csv

@@ -2,7 +2,7 @@
 """HRP OPPO choices, each human with its hidden robot (handles 0-2 and 1-3): who started its
 movement first, whether the robot left its side under force (0.7 N held 0.2 s), and how long
 after the first the second started (mean and range). Over `dyadsim trial` runs of seeds
-1..N. Used in docs/robot_condition.md ("Issue 14, eighth step", "session 32").
+1..N. Used in docs/robot_condition.md ("Issue 14, eighth step") and docs/robot_condition_dominance.md ("Session 32").
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 scripts/hrp_conflicts.py N SCENARIO.yaml [key=value ...]
 SCENARIO.yaml: a reproduce folder's scenario.resolved.yaml, which holds the fitted robot.
