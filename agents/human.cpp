@@ -35,6 +35,7 @@ void Human::move_to(Side side, double t, const Observation& obs, double duration
   side_ = side;
   reach_ = controllers::min_jerk_from(obs.hand_position, sign(side) * ctx_.x_max, t, duration, obs.hand_velocity);
   yield_timer_ = 0.0;
+  looked_back_ = false;
 }
 
 // The CHOICE starts: the straight part before the fork. The subject reads its highlight,
@@ -58,20 +59,26 @@ void Human::begin_choice(double seen_cursor, const Screen& screen) {
   go(side_ != Side::kNone ? Cause::kChoiceAheadInformed : Cause::kChoiceAheadUninformed);
 }
 
-// Waiting: the first to move decides.
-void Human::decide_initiative(double t, const Observation& obs) {
-  // Partner initiative: its estimated goal has left the centre line, and goes beyond where
-  // the subject itself aims (a partner that only follows the subject's own wander is not
-  // taking an initiative). Without information, only the centre line counts. (The estimate
-  // as felt, without the forward model's extrapolation: a velocity estimate amplifies
-  // noise, and the BODY part just before the CHOICE leaves speed in it.)
+// The partner's initiative as felt: the side of its estimated goal once that goal has
+// left the centre line, and goes beyond where the subject itself aims (a partner that
+// only follows the subject's own wander is not taking an initiative), or kNone. Without
+// information, only the centre line counts. (The estimate as felt, without the forward
+// model's extrapolation: a velocity estimate amplifies noise, and the BODY part just
+// before the CHOICE leaves speed in it.)
+Side Human::partner_initiative(double t, const Observation& obs) const {
   const double centre = obs.screen->path(t).centre, felt_goal = perception_.partner_goal_felt();
   const double off_centre = felt_goal - centre, off_own = felt_goal - (side_ == Side::kNone ? centre : motor_.intent());
   // Both beyond the threshold, on the same side: the smaller of the two counts.
   const double goal = off_centre * off_own <= 0.0                    ? 0.0
                       : std::abs(off_centre) < std::abs(off_own) ? off_centre
                                                                  : off_own;
-  const Side partner = std::abs(goal) > traits_.detect_fraction * ctx_.x_max ? side_of(goal) : Side::kNone;
+  return std::abs(goal) > traits_.detect_fraction * ctx_.x_max ? side_of(goal) : Side::kNone;
+}
+
+// Waiting: the first to move decides.
+void Human::decide_initiative(double t, const Observation& obs) {
+  const double off_centre = perception_.partner_goal_felt() - obs.screen->path(t).centre;
+  const Side partner = partner_initiative(t, obs);
   if (partner != Side::kNone) {
     // The partner took the initiative before the subject did: it joins the movement under
     // way with a quick catch-up reach, also against its own highlight. The first to move
@@ -103,6 +110,7 @@ void Human::decide_initiative(double t, const Observation& obs) {
 // Leading or following: the cursor does not come its way although it keeps pushing hard
 // toward its side: it gives way (once, and then it is done negotiating).
 void Human::negotiate(double t, const HumanPerception::Percept& seen, const Observation& obs) {
+  if (changes_mind(t, obs)) return;
   const double s = sign(side_);
   const bool arrived = (seen.cursor - cursor_at_start_) * s >= traits_.detect_fraction * ctx_.x_max;
   const bool coming = (seen.cursor - seen.cursor_before) * s > kComingSpeed * HumanPerception::kMotionWindow;
@@ -112,6 +120,26 @@ void Human::negotiate(double t, const HumanPerception::Percept& seen, const Obse
     move_to(other(side_), t, obs, traits_.follow_time);
     go(Cause::kYieldedUnderForce);
   }
+}
+
+// A change of mind (Resulaj, Kiani, Wolpert & Shadlen 2009: evidence still on its way at
+// the decision reverses it, early in the movement). Leading its own reach, the subject
+// looks once, when it first feels its partner's initiative the other way: it dates that
+// initiative's onset by its own timing (felt now, a haptic delay old, and a reach like its
+// own takes u⁻¹(detect_fraction) of its movement time to carry the goal that far), and if
+// the partner moved first it joins it, with probability change_of_mind. Off (0) by default.
+bool Human::changes_mind(double t, const Observation& obs) {
+  if (traits_.change_of_mind <= 0.0 || looked_back_ || state_ != HumanState::kLeading || !reach_) return false;
+  const Side partner = partner_initiative(t, obs);
+  if (partner != other(side_)) return false;
+  looked_back_ = true;
+  const double onset =
+      t - traits_.haptic_delay - controllers::min_jerk_time_fraction(traits_.detect_fraction) * traits_.movement_time;
+  if (!(onset < reach_->t0)) return false;
+  if (traits_.change_of_mind < 1.0 && !rng_.bernoulli(traits_.change_of_mind)) return false;
+  move_to(partner, t, obs, traits_.follow_time);
+  go(Cause::kPartnerInitiativeOtherSide);
+  return true;
 }
 
 // The intended position before correction and wander.

@@ -23,7 +23,10 @@
 //   and otherwise leads to either side. Leading or following, it does not hold back a
 //   partner who goes its way faster than itself. When both have
 //   started toward opposite sides it persists, or yields when the force it must push
-//   with stays above its yield force for its yield time (its assertiveness).
+//   with stays above its yield force for its yield time (its assertiveness). A leader
+//   may also change its mind, once (change_of_mind): when it first feels the partner's
+//   initiative the other way, it dates that initiative by its own delays, and joins a
+//   partner who moved first.
 //   ALONE: the initiative process is the dyad's. A subject told it is alone has nobody to
 //   signal to or wait for: it picks its branch (its highlight, or either without
 //   information) and tracks it as drawn, as it tracks BODY.
@@ -73,6 +76,10 @@ struct HumanTraits {
   double follow_time = 0.40;     // s, [0.1, 1.5] (calibrated): minimum-jerk catch-up when joining the partner's
                                  // movement (or giving way to it): a correction toward a
                                  // target already under way, shorter than a planned reach
+  double change_of_mind = 0.0;   // [0, 1]: probability that a leader who then feels its partner's
+                                 // initiative the other way, begun before its own start, joins
+                                 // it (Resulaj et al. 2009). Ours: 0, off; 1 settles human-human
+                                 // conflicts too (docs/robot_condition_dominance.md, session 34)
 };
 
 struct HumanContext {
@@ -101,6 +108,8 @@ class Human : public Agent {
   void go(Cause cause);
   void begin_choice(double seen_cursor, const Screen& screen);
   void decide_initiative(double t, const Observation& obs);
+  Side partner_initiative(double t, const Observation& obs) const;
+  bool changes_mind(double t, const Observation& obs);
   void negotiate(double t, const HumanPerception::Percept& seen, const Observation& obs);
   void move_to(Side side, double t, const Observation& obs, double duration);
   double aim(double t, const Screen& screen) const;        // m, the intended position
@@ -124,6 +133,7 @@ class Human : public Agent {
   // carries on with it instead of braking it.
   std::optional<controllers::MinJerk> reach_;
   double yield_timer_ = 0.0;      // s above the yield force
+  bool looked_back_ = false;      // a leader has judged who moved first (change_of_mind)
 };
 
 }  // namespace dyadsim::agents

@@ -9,7 +9,7 @@ namespace {
 using S = HumanState;
 using C = Cause;
 
-constexpr std::array<HumanTransition, 16> kTable{{
+constexpr std::array<HumanTransition, 17> kTable{{
     {S::kTrack, S::kWaiting, C::kChoiceAheadInformed},
     {S::kTrack, S::kWaiting, C::kChoiceAheadUninformed},
     {S::kTrack, S::kTrackingBranch, C::kAloneInformed},
@@ -20,6 +20,7 @@ constexpr std::array<HumanTransition, 16> kTable{{
     {S::kWaiting, S::kFollowing, C::kPartnerInitiativeOtherSide},
     {S::kWaiting, S::kLeading, C::kStartTime},
     {S::kWaiting, S::kLeading, C::kUninformedOwnChoice},
+    {S::kLeading, S::kFollowing, C::kPartnerInitiativeOtherSide},
     {S::kLeading, S::kDone, C::kYieldedUnderForce},
     {S::kFollowing, S::kDone, C::kYieldedUnderForce},
     {S::kLeading, S::kTrack, C::kChoiceOver},

@@ -6,6 +6,7 @@
 //   waiting ──partner initiative (no information / own side / other side)──► following
 //   waiting ──no information: partner leaning (at its start time)──────────► following
 //   waiting ──start time / no information: own choice─► leading
+//   leading ──partner initiative, other side, begun first (change of mind)──► following
 //   leading, following ──yielded under force──► done
 //   leading / following / done / tracking branch ──choice over──► track
 #pragma once

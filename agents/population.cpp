@@ -31,6 +31,7 @@ const std::array<TraitInfo, kTraitCount>& trait_table() {
       {"yield_time", &HumanTraits::yield_time, 0.02, 1.0, 0.15 * 0.3},
       {"follow_time", &HumanTraits::follow_time, 0.1, 1.5, 0.15 * 0.25},
       {"force_acuity", &HumanTraits::force_acuity, 0.01, 0.5, 0.15 * 0.08},
+      {"change_of_mind", &HumanTraits::change_of_mind, 0.0, 1.0, 0.0},
   }};
   return t;
 }

@@ -27,7 +27,7 @@ struct TraitInfo {
   double min, max;  // the trait's plausible range (units of the field)
   double default_sd;  // between-subject SD of the default population (units of the field)
 };
-inline constexpr int kTraitCount = 20;
+inline constexpr int kTraitCount = 21;
 const std::array<TraitInfo, kTraitCount>& trait_table();
 
 struct PopulationParams {
@@ -70,6 +70,7 @@ inline constexpr std::array<TraitNote, kTraitCount> kTraitNotes = {{
     {"yield_time", "s", kCalibrated},
     {"follow_time", "s", kCalibrated},
     {"force_acuity", "N", "literature: force JNDs 5-10 % of 0.5-1.5 N (Jones 1989; Pang, Tan & Durlach 1991)"},
+    {"change_of_mind", "", "ours: off (0); the mechanism is Resulaj et al. 2009"},
 }};
 
 // Every trait as v("<trait>.mean", spec, mean) and v("<trait>.sd", spec, sd), in table order.
@@ -80,7 +81,9 @@ void visit_fields(P& p, V&& v) {
     const TraitNote& note = kTraitNotes[i];
     const std::string name(t.name);
     v(name + ".mean", sim::FieldSpec{note.unit, sim::Range::closed(t.min, t.max), note.source}, p.traits[i].mean);
-    v(name + ".sd", sim::FieldSpec{note.unit, sim::Range::at_least(0.0), "ours: ≈ 15 % of the pre-calibration mean"},
+    v(name + ".sd",
+      sim::FieldSpec{note.unit, sim::Range::at_least(0.0),
+                     t.default_sd > 0.0 ? "ours: ≈ 15 % of the pre-calibration mean" : "ours: 0, every subject alike"},
       p.traits[i].sd);
   }
 }

@@ -52,6 +52,18 @@ MinJerk::Sample MinJerk::at(double t) const {
   return {x0 + D * p + v0 * T * q, D * dp / T + v0 * dq, D * ddp / (T * T) + v0 * ddq / T};
 }
 
+double min_jerk_time_fraction(double fraction) {
+  // The profile rises monotonically on [0, 1]: bisection to the double's resolution.
+  if (!(fraction > 0.0)) return 0.0;
+  if (fraction >= 1.0) return 1.0;
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 60; ++i) {
+    const double s = 0.5 * (lo + hi);
+    (s * s * s * (10.0 + s * (-15.0 + s * 6.0)) < fraction ? lo : hi) = s;
+  }
+  return 0.5 * (lo + hi);
+}
+
 MinJerk min_jerk_from(double x0, double x1, double t0, double duration, double v0) {
   require_finite("min_jerk.x0", x0);
   require_finite("min_jerk.x1", x1);

@@ -35,6 +35,11 @@ struct MinJerk {
   double peak_velocity() const { return 1.875 * (x1 - x0) / duration; }
 };
 
+// The fraction of its movement time after which a reach from rest has covered `fraction`
+// of its distance: the inverse of 10 s^3 - 15 s^4 + 6 s^5 (0.5 at 0.5; 0.3 at 0.39).
+// 0 for fraction <= 0 (or NaN), 1 for fraction >= 1.
+double min_jerk_time_fraction(double fraction);
+
 // Builds a validated trajectory. Throws std::invalid_argument naming the field and the
 // bad value on non-finite input (x0, x1, t0, duration, v0, or x1 - x0 overflowing) or
 // duration <= 0, e.g. "min_jerk.duration = 0: must be > 0".

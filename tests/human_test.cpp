@@ -347,6 +347,36 @@ TEST(Human, AloneTracksItsBranchAsDrawnInsteadOfTakingTheInitiative) {
   EXPECT_EQ(forks, 3);
 }
 
+TEST(Human, ALeaderChangesItsMindOnlyForAPartnerWhoMovedFirst) {
+  // Told "right", the partner's pull begins at 1.5 s. Starting at 1.6 s, before it can feel
+  // that pull, the subject leads right; once it feels it, it dates its onset before its own
+  // start and, with change_of_mind = 1, joins it. Started at 1.35 s, before the partner, it
+  // keeps its side. Off (the default), it keeps its side too. No force yield within 2 s.
+  HumanTraits late = starting_at(0.6);
+  late.yield_time = 1.0;
+  const SubjectRun off = run_subject(late, Side::kRight, 2000, still, pulls(-1));
+  late.change_of_mind = 1.0;
+  const SubjectRun on = run_subject(late, Side::kRight, 2000, still, pulls(-1));
+  HumanTraits early = starting_at(0.35);
+  early.yield_time = 1.0;
+  early.change_of_mind = 1.0;
+  const SubjectRun first = run_subject(early, Side::kRight, 2000, still, pulls(-1));
+  ASSERT_EQ(on.modes.at(1700), "leading");  // it had started its own reach
+  EXPECT_EQ(on.mode, "following");
+  EXPECT_LT(on.force.back(), 0.0);
+  EXPECT_EQ(off.mode, "leading");
+  EXPECT_GT(off.force.back(), 0.0);
+  EXPECT_EQ(first.mode, "leading");
+  EXPECT_GT(first.force.back(), 0.0);
+  // A probability: about half of the subjects at 0.5.
+  late.change_of_mind = 0.5;
+  int changed = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed)
+    changed += run_subject(late, Side::kRight, 2000, still, pulls(-1), seed).mode == "following";
+  EXPECT_GE(changed, 10);
+  EXPECT_LE(changed, 30);
+}
+
 TEST(Human, TheMoreAssertiveSubjectWinsConflictsMoreOften) {
   // Two humans told opposite sides (OPPO) in HFOP, same start times, one far more
   // assertive (yields only to 3 N over 0.6 s) than the other (0.3 N over 0.1 s).

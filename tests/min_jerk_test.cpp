@@ -150,6 +150,16 @@ TEST(MinJerk, ZeroDistanceStaysPut) {
   EXPECT_EQ(m.peak_velocity(), 0.0);
 }
 
+// The time a reach takes to cover a fraction of its way inverts the trajectory itself.
+TEST(MinJerk, TimeFractionInvertsTheProfile) {
+  const MinJerk m = min_jerk_from(0.0, 1.0, 0.0, 1.0);  // position = the covered fraction
+  for (double f : {0.0, 0.01, 0.25, 0.3, 0.5, 0.75, 0.99, 1.0})
+    EXPECT_NEAR(m.at(min_jerk_time_fraction(f)).position, f, kExactTol) << f;
+  EXPECT_NEAR(min_jerk_time_fraction(0.5), 0.5, kExactTol);  // point symmetry about mid-time
+  EXPECT_EQ(min_jerk_time_fraction(-1.0), 0.0);
+  EXPECT_EQ(min_jerk_time_fraction(2.0), 1.0);
+}
+
 // Joining a movement under way: the reach starts with the hand's velocity, ends at rest on
 // x1, and its jerk is the least of all quintics with those ends, so it is the
 // Flash & Hogan polynomial for (x0, v0, 0) -> (x1, 0, 0).

@@ -22,7 +22,8 @@ std::vector<std::pair<std::string, double HumanTraits::*>> by_hand() {
           {"start_sd", &HumanTraits::start_sd},             {"movement_time", &HumanTraits::movement_time},
           {"detect_fraction", &HumanTraits::detect_fraction}, {"uninformed_wait", &HumanTraits::uninformed_wait},
           {"yield_force", &HumanTraits::yield_force},       {"yield_time", &HumanTraits::yield_time},
-          {"follow_time", &HumanTraits::follow_time},       {"force_acuity", &HumanTraits::force_acuity}};
+          {"follow_time", &HumanTraits::follow_time},       {"force_acuity", &HumanTraits::force_acuity},
+          {"change_of_mind", &HumanTraits::change_of_mind}};
 }
 
 TEST(Population, EveryKeyIsDrawnIntoItsOwnField) {
