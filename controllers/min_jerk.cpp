@@ -20,6 +20,9 @@ void require_finite(const std::string& field, double v) {
   if (!std::isfinite(v)) reject(field, v, "finite");
 }
 
+// The normalised reach from rest, 10 s^3 - 15 s^4 + 6 s^5, in Horner form.
+double shape(double s) { return s * s * s * (10.0 + s * (-15.0 + s * 6.0)); }
+
 }  // namespace
 
 MinJerk::Sample MinJerk::at(double t) const {
@@ -37,7 +40,7 @@ MinJerk::Sample MinJerk::at(double t) const {
   //   p   = 10 s^3 - 15 s^4 + 6 s^5
   //   p'  = 30 s^2 - 60 s^3 + 30 s^4
   //   p'' = 60 s - 180 s^2 + 120 s^3
-  const double p = s2 * s * (10.0 + s * (-15.0 + s * 6.0));
+  const double p = shape(s);
   const double dp = s2 * (30.0 + s * (-60.0 + s * 30.0));
   const double ddp = s * (60.0 + s * (-180.0 + s * 120.0));
   // The start velocity's term, v0 T q(s), zero at both ends with q'(0) = 1:
@@ -59,7 +62,7 @@ double min_jerk_time_fraction(double fraction) {
   double lo = 0.0, hi = 1.0;
   for (int i = 0; i < 60; ++i) {
     const double s = 0.5 * (lo + hi);
-    (s * s * s * (10.0 + s * (-15.0 + s * 6.0)) < fraction ? lo : hi) = s;
+    (shape(s) < fraction ? lo : hi) = s;
   }
   return 0.5 * (lo + hi);
 }
